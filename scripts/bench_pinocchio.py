@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Our core against Pinocchio (C++) on the Kinova Gen3, timed on the same machine in ONE run.
 
-    /work/venv/bin/python scripts/bench_pinocchio.py [--rounds 5] [--budget-ms 150] [--callgrind]
+    .venv/bin/python scripts/bench_pinocchio.py [--rounds 5] [--budget-ms 150] [--callgrind]
 
 - Ours: `core/examples/bench_core.rs` (release build), Pinocchio: `scripts/bench_pinocchio.cpp`
   compiled with g++ -O3 (baseline x86-64, header-only algorithms) against the headers of the pip
@@ -41,6 +41,7 @@ OPS = [
     "fk",
     "ee_jacobian",
     "all_jacobians",
+    "point_jacobians",
     "rnea",
     "gravity",
     "nle",
@@ -48,6 +49,8 @@ OPS = [
     "crba_cholesky_solve",
     "forward_dynamics",
 ]
+# Measured for ours only (Pinocchio has no one call doing the same work).
+OURS_ONLY = {"point_jacobians"}
 LINE = re.compile(r"^op=(\S+) ns=([0-9.]+)$")
 
 
@@ -210,6 +213,10 @@ def main():
         print(f"{args.rounds} alternating rounds (ours, Pinocchio, ours, ...); medians; ratio = ours / Pinocchio")
         print(f"{'operation':<22}{'ours ns':>10}{'pin ns':>10}{'ratio':>8}{'ratio range':>16}")
         for op in OPS:
+            if op in OURS_ONLY and op in ours_runs[0]:
+                a = [x[op] for x in ours_runs]
+                print(f"{op:<22}{statistics.median(a):>10.1f}{'—':>10}{'—':>8}{'(ours only)':>16}")
+                continue
             if op not in ours_runs[0] or op not in pin_runs[0]:
                 continue
             a = [x[op] for x in ours_runs]
@@ -225,6 +232,9 @@ def main():
             print(f"{'operation':<22}{'ours':>10}{'pin':>10}{'ratio':>8}")
             for op in OPS:
                 a = callgrind_per_call([str(ours_bin)], op)
+                if op in OURS_ONLY:
+                    print(f"{op:<22}{a:>10.0f}{'—':>10}{'—':>8}")
+                    continue
                 b = callgrind_per_call([str(cpp_bin), str(model_txt)], op) if cpp_bin else float("nan")
                 print(f"{op:<22}{a:>10.0f}{b:>10.0f}{a / b:>8.2f}")
 

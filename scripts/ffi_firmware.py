@@ -14,8 +14,8 @@ Subcommands (default: ``report``):
 
 The staticlib is built with ``cargo build -p eapf-ffi --no-default-features
 --target thumbv7em-none-eabihf --release`` and the firmware's shipped profile
-(opt-level s, fat LTO, codegen-units 1, panic abort) through CARGO_PROFILE_RELEASE_*
-variables. Instruction counting reuses ``scripts/firmware.py:measure_image``.
+(firmware/Cargo.toml: its opt-level, fat LTO, codegen-units 1, panic abort) through
+CARGO_PROFILE_RELEASE_* variables. Instruction counting reuses ``scripts/firmware.py:measure_image``.
 """
 
 from __future__ import annotations
@@ -28,9 +28,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import firmware  # scripts/firmware.py
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import firmware  # noqa: E402  (scripts/firmware.py)
 
 FW = ROOT / "ffi" / "firmware"
 TARGET = "thumbv7em-none-eabihf"
@@ -47,7 +47,8 @@ PANIC_SYMBOL = "eapf_ffi_panic_path_survived"
 # firmware's control loop uses none of them.
 CORE_PANICS: dict[str, str] = {}  # exports with a known panic path inside eapf-core (none)
 PROFILE = {
-    "CARGO_PROFILE_RELEASE_OPT_LEVEL": "s",
+    # The firmware's shipped opt-level (chosen by `scripts/firmware.py optlevels`).
+    "CARGO_PROFILE_RELEASE_OPT_LEVEL": firmware.shipped_opt_level(),
     "CARGO_PROFILE_RELEASE_LTO": "fat",
     "CARGO_PROFILE_RELEASE_CODEGEN_UNITS": "1",
     "CARGO_PROFILE_RELEASE_PANIC": "abort",
@@ -98,19 +99,23 @@ def build_measure() -> Path:
     return OUT / "measure.elf"
 
 
+HEADERS = (ROOT / "ffi" / "include" / "eapf.h", ROOT / "ffi" / "include" / "eapf_f32.h")
+
+
 def exported_symbols(_lib: Path) -> list[str]:
-    """Every function the header declares for a no_std build (outside `#if
-    defined(EAPF_STD)` blocks)."""
+    """Every function the headers declare for a no_std build (outside `#if
+    defined(EAPF_STD)` blocks), `double` and `float`."""
     names = []
-    depth_std = 0
-    for line in (ROOT / "ffi" / "include" / "eapf.h").read_text().splitlines():
-        if line.startswith("#if defined(EAPF_STD)"):
-            depth_std += 1
-        elif line.startswith("#endif") and depth_std:
-            depth_std -= 1
-        m = re.match(r"^[A-Za-z_][\w \*]*?\b(eapf_\w+)\(", line)
-        if m and not depth_std:
-            names.append(m.group(1))
+    for header in HEADERS:
+        depth_std = 0
+        for line in header.read_text().splitlines():
+            if line.startswith("#if defined(EAPF_STD)"):
+                depth_std += 1
+            elif line.startswith("#endif") and depth_std:
+                depth_std -= 1
+            m = re.match(r"^[A-Za-z_][\w \*]*?\b(eapf_\w+)\(", line)
+            if m and not depth_std:
+                names.append(m.group(1))
     return sorted(set(names))
 
 
@@ -158,7 +163,8 @@ def cmd_report(args: argparse.Namespace) -> int:
     ok, n, _ = nopanic()
     sizes = {name: firmware.text_size(OUT / name)
              for name in ("paper_loop.elf", "measure.elf", "nopanic.elf") if (OUT / name).exists()}
-    print("Flash and RAM per image (arm-none-eabi-size, bytes; Rust: opt-level s, fat LTO; "
+    print("Flash and RAM per image (arm-none-eabi-size, bytes; Rust: opt-level "
+          f"{PROFILE['CARGO_PROFILE_RELEASE_OPT_LEVEL']}, fat LTO; "
           "C: -Os; newlib with float printf)")
     print(f"| {'image':<16} | {'text':>7} | {'data':>5} | {'bss':>6} |")
     print(f"|{'-' * 18}|{'-' * 9}|{'-' * 7}|{'-' * 8}|")

@@ -9,6 +9,9 @@ Subcommands (default: ``report``):
            call site (objdump + addr2line), exit 1
   report   print flash per image, then per entry of the firmware's ENTRIES table the
            exact instruction count and stack high-water mark in f32 and f64
+           (``--opt-level`` measures another opt-level than the shipped one)
+  optlevels  the size-versus-speed table behind the shipped opt-level: flash and
+           f32/f64 instruction counts per entry at opt-level s and 3 side by side
 
 Instruction counts: the ``measure`` image brackets each call with the
 ``eapf_mark_begin``/``eapf_mark_end`` markers; QEMU runs it one instruction per
@@ -50,10 +53,25 @@ PANICKY = re.compile(r"panicking|rust_begin_unwind|unwrap_failed|expect_failed|"
                      r"assert_failed|slice_index|str_index|len_mismatch_fail")
 
 
+# opt-level the images are built with; None: the shipped profile of firmware/Cargo.toml.
+OPT_LEVEL: str | None = None
+
+
+def shipped_opt_level() -> str:
+    """The opt-level of the shipped profile (`[profile.release]` of firmware/Cargo.toml)."""
+    text = (FIRMWARE / "Cargo.toml").read_text()
+    m = re.search(r"\[profile\.release\][^\[]*?\nopt-level\s*=\s*\"?([0-3sz])\"?", text)
+    if m is None:
+        raise SystemExit("firmware/Cargo.toml: no opt-level in [profile.release]")
+    return m.group(1)
+
+
 def target_dir() -> Path:
-    """The firmware's cargo target dir (CARGO_TARGET_DIR if set, else firmware/target)."""
+    """The firmware's cargo target dir (CARGO_TARGET_DIR if set, else firmware/target);
+    images of a non-shipped opt-level go to a subdirectory of it."""
     env = os.environ.get("CARGO_TARGET_DIR")
-    return Path(env) if env else FIRMWARE / "target"
+    base = Path(env) if env else FIRMWARE / "target"
+    return base / f"opt-{OPT_LEVEL}" if OPT_LEVEL is not None else base
 
 
 def image(name: str) -> Path:
@@ -67,7 +85,11 @@ def cargo_build(bins: list[str], features: list[str] | None = None,
         cmd += ["--bin", b]
     if features:
         cmd += ["--features", ",".join(features)]
-    r = subprocess.run(cmd, cwd=FIRMWARE, capture_output=True, text=True)
+    env = dict(os.environ)
+    if OPT_LEVEL is not None:
+        env["CARGO_PROFILE_RELEASE_OPT_LEVEL"] = OPT_LEVEL
+        env["CARGO_TARGET_DIR"] = str(target_dir())
+    r = subprocess.run(cmd, cwd=FIRMWARE, capture_output=True, text=True, env=env)
     if check and r.returncode != 0:
         sys.stderr.write(r.stderr)
         raise SystemExit(f"firmware build failed: {' '.join(cmd)}")
@@ -226,13 +248,20 @@ def cmd_nopanic(_: argparse.Namespace) -> int:
     return 1
 
 
-def cmd_report(args: argparse.Namespace) -> int:
+def current_opt_level() -> str:
+    return OPT_LEVEL if OPT_LEVEL is not None else shipped_opt_level()
+
+
+def collect(print_tables: bool = True) -> dict:
+    """Builds the images at the current opt-level, measures them and returns the
+    figures (printing the flash and per-entry tables when `print_tables`)."""
+    out = print if print_tables else (lambda *a, **k: None)
     cargo_build(["values", "measure"])
     np = cargo_build(["nopanic"], check=False)
-    print("Flash per image (arm-none-eabi-size, bytes; profile release: opt-level s, "
-          "fat LTO, codegen-units 1, panic abort)")
-    print(f"| {'image':<36} | {'text':>7} | {'data':>5} | {'bss':>5} |")
-    print(f"|{'-' * 38}|{'-' * 9}|{'-' * 7}|{'-' * 7}|")
+    out(f"Flash per image (arm-none-eabi-size, bytes; profile release: opt-level "
+        f"{current_opt_level()}, fat LTO, codegen-units 1, panic abort)")
+    out(f"| {'image':<36} | {'text':>7} | {'data':>5} | {'bss':>5} |")
+    out(f"|{'-' * 38}|{'-' * 9}|{'-' * 7}|{'-' * 7}|")
     notes = {
         "values": "values (all entries, f32+f64, fmt)",
         "measure": "measure (all entries, f32+f64, fmt)",
@@ -252,23 +281,23 @@ def cmd_report(args: argparse.Namespace) -> int:
     for name, what in notes.items():
         s = sizes.get(name)
         if s is None:
-            print(f"| {what:<36} | {'no link: panic paths, see nopanic':>23} |")
+            out(f"| {what:<36} | {'no link: panic paths, see nopanic':>23} |")
         else:
-            print(f"| {what:<36} | {s['text']:>7} | {s['data']:>5} | {s['bss']:>5} |")
-    print("(text of the images with integer formatting includes core::fmt; no float "
+            out(f"| {what:<36} | {s['text']:>7} | {s['data']:>5} | {s['bss']:>5} |")
+    out("(text of the images with integer formatting includes core::fmt; no float "
           "formatting is linked: results are printed as hex bits)")
     rows = measure_image(image("measure"))
     by = {(m.entry, m.ty): m for m in rows}
     base = {ty: by[("empty", ty)] for ty in ("f32", "f64")}
-    print()
-    print("Per call on QEMU Cortex-M4F (mps2-an386), Gen3 at the paper's goal "
+    out()
+    out("Per call on QEMU Cortex-M4F (mps2-an386), Gen3 at the paper's goal "
           "configuration, fresh workspace per call")
-    print("instructions: exact, harness overhead (`empty` row) subtracted; stack: high-water "
+    out("instructions: exact, harness overhead (`empty` row) subtracted; stack: high-water "
           "mark in bytes below the probe frame, `empty` overhead subtracted")
     head = (f"| {'entry':<22} | {'instr f32':>10} | {'instr f64':>10} | {'f64/f32':>7} "
             f"| {'stack f32':>9} | {'stack f64':>9} |")
-    print(head)
-    print("|" + "|".join("-" * (len(c)) for c in head.split("|")[1:-1]) + "|")
+    out(head)
+    out("|" + "|".join("-" * (len(c)) for c in head.split("|")[1:-1]) + "|")
     table = []
     for m in rows:
         if m.ty != "f32" or m.entry == "empty":
@@ -280,16 +309,64 @@ def cmd_report(args: argparse.Namespace) -> int:
         s64 = d.stack - base["f64"].stack
         table.append({"entry": m.entry, "instructions_f32": i32, "instructions_f64": i64,
                       "stack_f32": s32, "stack_f64": s64})
-        print(f"| {m.entry:<22} | {i32:>10,} | {i64:>10,} | {i64 / i32:>7.2f} "
+        out(f"| {m.entry:<22} | {i32:>10,} | {i64:>10,} | {i64 / i32:>7.2f} "
               f"| {s32:>9,} | {s64:>9,} |")
-    print(f"harness overhead (empty row): f32 {base['f32'].instructions} instr, "
+    out(f"harness overhead (empty row): f32 {base['f32'].instructions} instr, "
           f"{base['f32'].stack} B; f64 {base['f64'].instructions} instr, {base['f64'].stack} B")
+    return {
+        "opt_level": current_opt_level(), "sizes": sizes,
+        "nopanic_links": np.returncode == 0, "entries": table,
+        "overhead": {ty: {"instructions": b.instructions, "stack": b.stack}
+                     for ty, b in base.items()},
+    }
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    global OPT_LEVEL
+    if args.opt_level is not None and args.opt_level != shipped_opt_level():
+        OPT_LEVEL = args.opt_level
+    figures = collect()
     if args.json:
-        Path(args.json).write_text(json.dumps({
-            "sizes": sizes, "nopanic_links": np.returncode == 0, "entries": table,
-            "overhead": {ty: {"instructions": b.instructions, "stack": b.stack}
-                         for ty, b in base.items()},
-        }, indent=2))
+        Path(args.json).write_text(json.dumps(figures, indent=2))
+    return 0
+
+
+def cmd_optlevels(args: argparse.Namespace) -> int:
+    """Flash and instruction counts at opt-level s and 3, side by side."""
+    global OPT_LEVEL
+    shipped = shipped_opt_level()
+    figures = {}
+    for level in ("s", "3"):
+        OPT_LEVEL = None if level == shipped else level
+        print(f"measuring opt-level {level} ...", file=sys.stderr, flush=True)
+        figures[level] = collect(print_tables=False)
+    OPT_LEVEL = None
+    s, o3 = figures["s"], figures["3"]
+    print(f"Size versus speed on QEMU Cortex-M4F (shipped: opt-level {shipped}; fat LTO, "
+          "codegen-units 1, panic abort)")
+    print()
+    print(f"| {'image (text bytes)':<36} | {'opt s':>8} | {'opt 3':>8} | {'3 / s':>6} |")
+    print(f"|{'-' * 38}|{'-' * 10}|{'-' * 10}|{'-' * 8}|")
+    for key, what in (("nopanic", "all entries, f32 + f64"), ("nopanic-f32", "all entries, f32 only"),
+                      ("nopanic-f64", "all entries, f64 only")):
+        a, b = s["sizes"].get(key), o3["sizes"].get(key)
+        if a and b:
+            print(f"| {what:<36} | {a['text']:>8,} | {b['text']:>8,} | {b['text'] / a['text']:>6.2f} |")
+    print()
+    head = (f"| {'entry (instructions)':<22} | {'f32 s':>9} | {'f32 3':>9} | {'3 / s':>5} "
+            f"| {'f64 s':>10} | {'f64 3':>10} | {'3 / s':>5} | {'stack f32 s / 3':>15} |")
+    print(head)
+    print("|" + "|".join("-" * (len(c)) for c in head.split("|")[1:-1]) + "|")
+    by3 = {e["entry"]: e for e in o3["entries"]}
+    for e in s["entries"]:
+        f = by3[e["entry"]]
+        a32, b32, a64, b64 = (e["instructions_f32"], f["instructions_f32"],
+                              e["instructions_f64"], f["instructions_f64"])
+        print(f"| {e['entry']:<22} | {a32:>9,} | {b32:>9,} | {b32 / a32:>5.2f} "
+              f"| {a64:>10,} | {b64:>10,} | {b64 / a64:>5.2f} "
+              f"| {e['stack_f32']:>7,} / {f['stack_f32']:<5,} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(figures, indent=2))
     return 0
 
 
@@ -300,11 +377,16 @@ def main() -> int:
     sub.add_parser("nopanic")
     rp = sub.add_parser("report")
     rp.add_argument("--json", help="also write the figures to this file")
+    rp.add_argument("--opt-level", choices=["0", "1", "2", "3", "s", "z"],
+                    help="measure this opt-level instead of the shipped one")
+    op = sub.add_parser("optlevels")
+    op.add_argument("--json", help="also write the figures to this file")
     args = ap.parse_args()
     if args.cmd is None:
         args = rp.parse_args([])
         args.cmd = "report"
-    return {"values": cmd_values, "nopanic": cmd_nopanic, "report": cmd_report}[args.cmd](args)
+    return {"values": cmd_values, "nopanic": cmd_nopanic, "report": cmd_report,
+            "optlevels": cmd_optlevels}[args.cmd](args)
 
 
 if __name__ == "__main__":

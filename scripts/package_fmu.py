@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Packs FMI 2.0 co-simulation FMUs from the eapf-fmu shared library.
+"""Packs FMI 2.0 and FMI 3.0 FMUs from the eapf-fmu shared library.
 
-For every model folder modelDescription/<Model>/ it writes build/fmus/<Model>.fmu:
+For every model folder <md>/<Model>/ it writes <out>/<Model>.fmu; the layout
+follows the description's fmiVersion:
 
+    FMI 2.0 (modelDescription/<Model>/ -> build/fmus/<Model>.fmu)
     modelDescription.xml                 (the committed, generated file)
     binaries/linux64/<modelIdentifier>.so (the library, renamed)
     binaries/win64/<modelIdentifier>.dll  (with --win64-lib: the x86_64-pc-windows-gnu build)
     documentation/_main.html, diagram.svg (generated from the variable table)
+
+    FMI 3.0 (modelDescription/fmi3/<Model>/ -> build/fmus/fmi3/<Model>.fmu)
+    binaries/x86_64-linux/<id>.so, binaries/x86_64-windows/<id>.dll (platform tuples)
+    documentation/index.html, diagram.svg
 
 The archive is reproducible: entries in a fixed order, fixed timestamps
 (1980-01-01), fixed permissions, deflate level 9. Usage:
@@ -39,21 +45,31 @@ def add(zf: zipfile.ZipFile, name: str, data: bytes, mode: int = 0o644) -> None:
 def pack(md_file: pathlib.Path, lib: pathlib.Path, docs: pathlib.Path, out: pathlib.Path,
          win64_lib: pathlib.Path | None = None) -> pathlib.Path:
     root = ET.parse(md_file).getroot()
-    assert root.get("fmiVersion") == "2.0", md_file
+    version = root.get("fmiVersion")
+    layouts = {  # platform folders (linux, windows) and the documentation entry page
+        "2.0": ("linux64", "win64", "_main.html"),
+        "3.0": ("x86_64-linux", "x86_64-windows", "index.html"),
+    }
+    if version not in layouts:
+        raise SystemExit(f"{md_file}: fmiVersion {version!r} is not 2.0 or 3.0")
+    linux, windows, entry_page = layouts[version]
     cs = root.find("CoSimulation")
     if cs is None:
         raise SystemExit(f"{md_file}: no <CoSimulation>")
     ident = cs.get("modelIdentifier")
     if not ident or not ident.isidentifier():
         raise SystemExit(f"{md_file}: bad modelIdentifier {ident!r}")
+    me = root.find("ModelExchange")
+    if me is not None and me.get("modelIdentifier") != ident:
+        raise SystemExit(f"{md_file}: <ModelExchange> and <CoSimulation> name different libraries")
     entries = [
         ("modelDescription.xml", md_file.read_bytes(), 0o644),
-        (f"binaries/linux64/{ident}.so", lib.read_bytes(), 0o755),
-        ("documentation/_main.html", (docs / ident / "_main.html").read_bytes(), 0o644),
+        (f"binaries/{linux}/{ident}.so", lib.read_bytes(), 0o755),
+        (f"documentation/{entry_page}", (docs / ident / entry_page).read_bytes(), 0o644),
         ("documentation/diagram.svg", (docs / ident / "diagram.svg").read_bytes(), 0o644),
     ]
     if win64_lib is not None:
-        entries.append((f"binaries/win64/{ident}.dll", win64_lib.read_bytes(), 0o755))
+        entries.append((f"binaries/{windows}/{ident}.dll", win64_lib.read_bytes(), 0o755))
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{ident}.fmu"
     with zipfile.ZipFile(path, "w") as zf:

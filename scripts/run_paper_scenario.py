@@ -10,6 +10,15 @@ Gen3Plant FMU and the Gen3Controller FMU over fmpy's low-level FMU2Slave at
     metrics.md, metrics.json T_f, time to the goal tolerance, tracking error,
                              peaks, clearance, beside the paper's times
     fig1_paths_3d.png ... fig6_obstacle_speed.png   the paper's six figures
+    first_order/             the same (CSVs, metrics, six figures) for the
+                             first-order reading that reproduces the paper
+                             best (docs/e-apf.md §0, §1.2)
+    claims.md, claims.json   every claim of the paper against every planner
+                             reading (the paper_claims program; docs/claims.md
+                             is its committed output)
+    Gen3Paper.ssp            the SSP of plant + controller (scripts/write_ssp.py),
+                             run in Ecos (pip ecospy) too: its speed is printed
+                             beside fmpy's
 
 Order of operations at every communication point t_k = k h (the same as the
 Rust-native loop eapf_sim::pipeline::track, so both agree to rounding):
@@ -24,10 +33,9 @@ The run lasts T_f + 1 s (T_f read from the controller after initialisation),
 like the native loop. Prints the output folder, the co-simulation speed
 (simulated seconds per wall second) and the FMUs' own microseconds per step.
 
-Usage: run_paper_scenario.py [--out DIR] [--skip-build] [--no-plots]
+Usage: run_paper_scenario.py [--out DIR] [--skip-build] [--no-plots] [--claims-scenes N]
 """
 import argparse
-import ctypes
 import json
 import math
 import os
@@ -39,8 +47,9 @@ from pathlib import Path
 
 import numpy as np
 
+from fmi_harness import DOF, Slave, names  # scripts/fmi_harness.py
+
 ROOT = Path(__file__).resolve().parent.parent
-DOF = 7
 H = 1e-3  # communication step: the paper's 1 ms control loop
 SETTLE = 1.0  # s simulated after T_f (eapf_sim::pipeline::ClosedLoopConfig default)
 GOAL_TOLERANCE = 0.01  # rad, ‖q − q_g‖∞ (ClosedLoopConfig default)
@@ -58,65 +67,18 @@ RUNS = {
              "params": {"gamma": 0.8, "goal_factor": True, "escape": True, "kp": 49.0, "kd": 11.2}},
 }
 
-
-def names(prefix, n=DOF):
-    return [f"{prefix}[{i}]" for i in range(1, n + 1)]
-
-
-class Slave:
-    """An fmpy FMU2Slave addressed by variable name, with a logger that keeps
-    (status, category, message) and timers around the calls that do work."""
-
-    def __init__(self, fmu_path, workdir, instance_name):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi1 import calloc, free
-        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-        from fmpy.logging import addLoggerProxy
-
-        self.md = read_model_description(str(fmu_path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.types = {v.name: v.type for v in self.md.modelVariables}
-        self.messages = []
-
-        def log(_env, _name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(cb))
-        self.cb = cb
-        d = extract(str(fmu_path), str(workdir))
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=d,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
-        # Logging on for warnings, discards and errors; the per-call events off.
-        self.fmu.instantiate(callbacks=cb, loggingOn=True)
-        self.fmu.setDebugLogging(False, ["logEvents"])
-
-    def refs(self, names_):
-        return [self.vr[n] for n in names_]
-
-    def set(self, values):
-        """Sets parameters/inputs by name (Real, Integer or Boolean)."""
-        by_type = {"Real": ([], []), "Integer": ([], []), "Boolean": ([], [])}
-        for n, x in values.items():
-            t = self.types[n]
-            by_type[t][0].append(self.vr[n])
-            by_type[t][1].append(x)
-        if by_type["Real"][0]:
-            self.fmu.setReal(*by_type["Real"])
-        if by_type["Integer"][0]:
-            self.fmu.setInteger(by_type["Integer"][0], [int(x) for x in by_type["Integer"][1]])
-        if by_type["Boolean"][0]:
-            self.fmu.setBoolean(by_type["Boolean"][0], [bool(x) for x in by_type["Boolean"][1]])
-
-    def free(self):
-        try:
-            self.fmu.terminate()
-        finally:
-            self.fmu.freeInstance()
+# The first-order reading that reproduces the paper best
+# (eapf_core::planner::PlannerConfig::first_order_step_apf / _eapf): normalised
+# 0.01 rad joint step, joint attraction, goal factor, k_r = 0.1
+# (first_order::FIRST_ORDER_K_R), attractive velocity term per tick with the
+# consistent sign, no escape; the paper's controller gains.
+FIRST_ORDER = {"scheme": 1, "k_r": 0.1, "goal_factor": True, "escape": False}
+RUNS_FIRST_ORDER = {
+    "apf": {"label": "APF, first-order step",
+            "params": {**FIRST_ORDER, "gamma": 0.0, "kp": 25.0, "kd": 10.0}},
+    "eapf": {"label": "E-APF, first-order step (paper-best reading)",
+             "params": {**FIRST_ORDER, "gamma": 0.8, "kp": 49.0, "kd": 11.2}},
+}
 
 
 # Controller outputs recorded each step, and the CSV column each becomes
@@ -316,6 +278,8 @@ def main():
     ap.add_argument("--fmus", type=Path, default=None, help="use the FMUs in this folder (implies --skip-build)")
     ap.add_argument("--skip-build", action="store_true")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--claims-scenes", type=int, default=100,
+                    help="random scenes of the claims table's benchmark (paper_claims --scenes)")
     a = ap.parse_args()
     out = a.out.resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -350,16 +314,54 @@ def main():
     (out / "metrics.md").write_text(md)
     print(md)
     if not a.no_plots:
-        sys.path.insert(0, str(Path(__file__).resolve().parent))
         from plot_paper_figures import plot_all
         figs = plot_all({n: out / f"{n}.csv" for n in RUNS}, out)
     else:
         figs = []
+    # The same scene through the SSP (scripts/write_ssp.py) in an external master,
+    # Ecos: it steps every FMU, then exchanges (one step of measurement delay, see
+    # fmu/README.md "Stepping order"), so its q differs from fmpy's by that delay.
+    ssp = None
+    try:
+        import cosim_masters
+        import write_ssp
+        ssp = write_ssp.write_ssp(fmus, out / "Gen3Paper.ssp")
+        for row in rows:
+            name = row["run"]
+            n = runs[name]["steps"]
+            e = cosim_masters.ecos_ssp(ssp, name, n)
+            q_fmpy = runs[name]["table"][:, 1:1 + DOF]
+            row["ssp_ecos"] = {"simulated_s": n * H, "wall_s": e["wall"], "realtime_factor": n * H / e["wall"],
+                               "max_q_difference_from_fmpy": float(np.max(np.abs(e["q"] - q_fmpy))),
+                               "final_error": float(np.max(np.abs(e["q"][-1] - q_fmpy[-1])))}
+    except ImportError as err:  # ecospy missing: the fmpy results stand alone
+        print(f"SSP run in Ecos skipped: {err}")
     tick = {n: closed_loop_tick_cost(fmus / "Gen3ClosedLoop.fmu", work / f"tick_{n}", RUNS[n]["params"])
             for n in RUNS}
     for row in rows:
         row["cosim"]["closed_loop_fmu_us_per_tick"] = tick[row["run"]]
     (out / "metrics.json").write_text(json.dumps(rows, indent=2) + "\n")
+    # The first-order reading that reproduces the paper best: same runs, same outputs.
+    fo_out = out / "first_order"
+    fo_out.mkdir(exist_ok=True)
+    fo_rows = []
+    for name, run in RUNS_FIRST_ORDER.items():
+        r = cosimulate(fmus / "Gen3Plant.fmu", fmus / "Gen3Controller.fmu", work / f"fo_{name}", run["params"])
+        write_csv(fo_out / f"{name}.csv", r["table"])
+        fo_rows.append({"run": name, "label": run["label"], "paper_time": PAPER_TIME[name],
+                        "metrics": metrics(r["table"], r["T_f"]), "parameters": run["params"]})
+    (fo_out / "metrics.json").write_text(json.dumps(fo_rows, indent=2) + "\n")
+    fo_md = metrics_markdown(fo_rows).replace("# The paper's scene", "# The paper's scene, first-order reading,", 1)
+    (fo_out / "metrics.md").write_text(fo_md)
+    print(fo_md)
+    if not a.no_plots:
+        from plot_paper_figures import plot_all
+        figs += plot_all({n: fo_out / f"{n}.csv" for n in RUNS_FIRST_ORDER}, fo_out)
+    # The claims table (one program: sim/src/bin/paper_claims.rs).
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "eapf-sim", "--bin", "paper_claims", "--",
+                    "--scenes", str(a.claims_scenes), "--markdown", str(out / "claims.md"),
+                    "--json", str(out / "claims.json")], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    print(f"claims table: {out / 'claims.md'}")
     print("co-simulation speed (Python master over fmpy FMU2Slave, 1 ms steps):")
     for row in rows:
         c = row["cosim"]
@@ -371,8 +373,17 @@ def main():
               f"{1e3 * c['planning_wall_s']:.1f} ms")
         print(f"         the FMUs' own work without a master: Gen3ClosedLoop {c['closed_loop_fmu_us_per_tick']:.1f} µs "
               f"per 1 ms tick (controller + plant, 1000 ticks per doStep)")
+    for row in rows:
+        if "ssp_ecos" in row:
+            e, c = row["ssp_ecos"], row["cosim"]
+            print(f"  {row['run']:5s}: Ecos over the SSP {ssp.name} (step-then-exchange): {e['simulated_s']:.3f} s "
+                  f"simulated in {e['wall_s']:.3f} s wall = {e['realtime_factor']:.1f} simulated s per wall s "
+                  f"(fmpy master: {c['realtime_factor']:.1f}); q within {e['max_q_difference_from_fmpy']:.4f} rad "
+                  f"of the fmpy run (one step of measurement delay)")
     print(f"outputs in {out}:")
-    for p in [out / "apf.csv", out / "eapf.csv", out / "metrics.md", out / "metrics.json", *figs]:
+    for p in [out / "apf.csv", out / "eapf.csv", out / "metrics.md", out / "metrics.json",
+              fo_out / "apf.csv", fo_out / "eapf.csv", fo_out / "metrics.md", out / "claims.md", *figs,
+              *([ssp] if ssp else [])]:
         print(f"  {p}")
     return 0
 

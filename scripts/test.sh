@@ -13,9 +13,15 @@ step() { printf '\n==== %s\n' "$*"; }
 step "cargo fmt --check"
 cargo fmt --all -- --check
 (cd firmware && cargo fmt -- --check)
+(cd python && cargo fmt -- --check)
 
 step "cargo clippy (workspace, all targets, -D warnings)"
 cargo clippy --workspace --all-targets -- -D warnings
+
+step "python crate clippy (its own workspace, -D warnings)"
+# Own target folder: maturin's build environment (PYO3_CONFIG_FILE, ...) differs from a
+# plain cargo run, and sharing would rebuild the wheel after every clippy run.
+(cd python && PYO3_PYTHON="$PY" cargo clippy --release --all-targets -q --target-dir target/clippy -- -D warnings)
 
 step "cargo doc (no warnings)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
@@ -32,6 +38,9 @@ step "firmware clippy"
 
 step "cargo test (workspace)"
 cargo test --workspace
+
+step "coverage-guided fuzzing (cargo-fuzz, nightly only; 30 s per target, scripts/fuzz.sh)"
+EAPF_FUZZ_SECONDS=${EAPF_FUZZ_SECONDS:-30} bash scripts/fuzz.sh
 
 step "pytest (Python tests: Pinocchio, fmpy, firmware on QEMU, trajectories, C ABI)"
 "$PY" -m pytest -q tests

@@ -23,15 +23,14 @@ from __future__ import annotations
 
 import struct
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import firmware  # scripts/firmware.py
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import firmware  # noqa: E402  (scripts/firmware.py)
 
 URDF = ROOT / "core" / "tests" / "data" / "gen3_7dof.urdf"
 STACK_BUDGET = 16 * 1024

@@ -16,7 +16,6 @@ Independent truth:
 
 import math
 import struct
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -24,15 +23,12 @@ import pytest
 
 fmpy = pytest.importorskip("fmpy")
 pin = pytest.importorskip("pinocchio")
-from fmpy.fmi1 import FMICallException  # noqa: E402
+
+import run_paper_scenario as rps  # noqa: E402  (scripts/run_paper_scenario.py)
+from fmi_harness import ERROR, OK, WARNING, Slave, names  # noqa: E402  (scripts/fmi_harness.py)
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import run_paper_scenario as rps  # noqa: E402
-
-OK, WARNING, ERROR = 0, 1, 3
 H = 1e-3
-names = rps.names
 
 
 @pytest.fixture(scope="module")
@@ -42,44 +38,12 @@ def pin_model():
     return model, model.createData()
 
 
-class S(rps.Slave):
-    """rps.Slave plus status helpers."""
-
-    def status(self, f, *args):
-        try:
-            f(*args)
-            return OK
-        except FMICallException as e:
-            return e.status
-
-    def errors(self):
-        return [m for s, _, m in self.messages if s == ERROR]
-
-    def warnings(self):
-        return [m for s, _, m in self.messages if s == WARNING]
-
-    def start(self, params=None, inputs=None):
-        if params:
-            self.set(params)
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        if inputs:
-            self.set(inputs)
-        self.fmu.exitInitializationMode()
-        return self
-
-    def get(self, names_):
-        return np.array(self.fmu.getReal(self.refs(names_)))
-
-
 def controller(fmu_dir, tmp_path, name="ctrl", **kw):
-    s = S(fmu_dir / "Gen3Controller.fmu", tmp_path / name, name)
-    s.fmu.instantiate  # noqa: B018 (instantiated in the constructor)
-    return s
+    return Slave(fmu_dir / "Gen3Controller.fmu", tmp_path / name, name)
 
 
 def closed_loop(fmu_dir, tmp_path, name="cl"):
-    return S(fmu_dir / "Gen3ClosedLoop.fmu", tmp_path / name, name)
+    return Slave(fmu_dir / "Gen3ClosedLoop.fmu", tmp_path / name, name)
 
 
 def bits(a):
@@ -149,11 +113,18 @@ def test_planning_failure_holds_with_gravity_compensation(fmu_dir, tmp_path, pin
     probe.free()
     s = controller(fmu_dir, tmp_path, "fail")
     q0 = np.array([0.1, 0.2, -0.1, 0.3, 0.0, 0.2, 0.0])
-    s.start({"obstacle3_kind": 1, **dict(zip(names("obstacle3_position0", 3), ee_goal)),
-             **dict(zip(names("obstacle3_size", 3), [0.1, 0, 0]))}, dict(zip(names("q"), q0)))
+    s.set({"obstacle3_kind": 1, **dict(zip(names("obstacle3_position0", 3), ee_goal)),
+           "obstacle3_radius": 0.1})
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(dict(zip(names("q"), q0)))
+    # The failure reaches the importer as a status, not only as an output:
+    # fmi2ExitInitializationMode returns fmi2Warning with the reason logged.
+    assert s.fmu.fmi2ExitInitializationMode(s.fmu.component) == WARNING
     st = s.fmu.getInteger([s.vr["status"]])[0]
     assert st in (3, 4)
     assert any("planning" in w and "holding" in w for w in s.warnings()), s.messages
+    assert any("initialisation ends without a usable plan" in w for w in s.warnings()), s.messages
     assert np.array_equal(s.get(names("q_d")), q0)
     # At rest on the held pose: tau = G(q0).
     g = pin.computeGeneralizedGravity(model, data, q0)
@@ -368,13 +339,11 @@ def test_bad_inputs_are_errors_and_the_instance_still_answers(fmu_dir, tmp_path)
         assert s.status(s.set, params) == ERROR, params
         assert any(text in m for m in s.errors()), (params, s.errors()[-3:])
         F.reset()
-    # A combination only the model can reject: a sphere of radius 0.
+    # Every declared value works (tests/test_fmu_bounds.py): a zero radius is
+    # outside the declared range, refused when set.
     F.reset()
-    s.set({"obstacle4_kind": 1})
-    F.setupExperiment(startTime=0.0)
-    F.enterInitializationMode()
-    assert s.status(F.exitInitializationMode) == ERROR
-    assert any("obstacle4" in m and "> 0" in m for m in s.errors())
+    assert s.status(s.set, {"obstacle4_radius": 0.0}) == ERROR
+    assert "outside [0.001, 10]" in s.errors()[-1]
     assert F.reset() == OK
     s.start()
     F.doStep(0.0, H)
@@ -387,7 +356,7 @@ def test_reactive_mode_avoids_a_moving_obstacle(fmu_dir, tmp_path):
     sphere where it was at t = 0) runs into it (clearance < 0); the reactive
     mode keeps the whole arm clear of it and still reaches the goal; the FMU
     state replays the planner bit for bit with moving inputs."""
-    params = {"obstacles_from_inputs": True, "obstacle4_kind": 1, "obstacle4_size[1]": 0.08}
+    params = {"obstacles_from_inputs": True, "obstacle4_kind": 1, "obstacle4_radius": 0.08}
 
     def moving(t):
         # Obstacle 4: from (0.5, 0.6, 0.75) m towards -x at 5 cm/s.

@@ -14,7 +14,6 @@ Tolerances:
 
 import hashlib
 import re
-import shutil
 import subprocess
 import sys
 import zipfile
@@ -27,10 +26,10 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 pin = pytest.importorskip("pinocchio")
 from fmpy import simulate_fmu  # noqa: E402
-from fmpy.validation import validate_fmu  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-DOF = 7
+from fmi_harness import DOF, names, validation_problems  # noqa: E402  (scripts/fmi_harness.py)
+
 Q0 = np.array([0.3, -0.6, 0.4, 1.2, -0.5, 0.8, 0.2])
 QD0 = np.array([0.2, -0.1, 0.3, 0.0, 0.4, -0.2, 0.5])
 
@@ -50,10 +49,6 @@ def pin_model(repo_root):
     return model, model.createData()
 
 
-def names(prefix, n=DOF):
-    return [f"{prefix}[{i}]" for i in range(1, n + 1)]
-
-
 def start_values(q0, qd0):
     sv = {f"q0[{i + 1}]": float(x) for i, x in enumerate(q0)}
     sv.update({f"qd0[{i + 1}]": float(x) for i, x in enumerate(qd0)})
@@ -61,15 +56,7 @@ def start_values(q0, qd0):
 
 
 def test_validators_accept_the_fmu(plant_fmu):
-    assert validate_fmu(str(plant_fmu)) == []
-    venv_tool = Path(sys.executable).parent / "fmutool"
-    tool = str(venv_tool) if venv_tool.exists() else shutil.which("fmutool")
-    assert tool, "fmutool (pip fmu-manipulation-toolbox) not found"
-    r = subprocess.run([tool, "-input", str(plant_fmu), "-check"], capture_output=True, text=True)
-    out = r.stdout + r.stderr
-    assert r.returncode == 0, out
-    assert "compliant with FMI-2.0" in out and "No semantic error" in out, out
-    assert "ERROR" not in out, out
+    assert validation_problems(plant_fmu) == []
 
 
 def test_archive_layout_and_documentation(plant_fmu):
@@ -83,23 +70,58 @@ def test_archive_layout_and_documentation(plant_fmu):
         doc = z.read("documentation/_main.html").decode()
         assert "<svg" in z.read("documentation/diagram.svg").decode()
     assert md.find("CoSimulation").get("modelIdentifier") == "Gen3Plant"
+    assert md.find("ModelExchange").get("modelIdentifier") == "Gen3Plant"
     variables = [v.get("name") for v in md.iter("ScalarVariable")]
     assert len(variables) > 40
+    # The documentation lists every variable (arrays by their name).
     for v in variables:
-        assert f"<code>{v}</code>" in doc, v
+        base = re.sub(r"\[\d+\]", "", v)
+        assert f"<code>{base}</code>" in doc, v
     # ModelStructure: outputs depend on no input (no direct feedthrough).
     outputs = md.find("ModelStructure/Outputs")
     assert all(u.get("dependencies") == "" for u in outputs)
 
 
-def test_exports_all_34_fmi2_functions(plant_fmu, tmp_path):
+def fmi_header_functions(version):
+    """The function names of fmpy's official fmi2/fmi3 headers."""
+    c_code = Path(fmpy.__file__).parent / "c-code"
+    text = (c_code / f"fmi{version}FunctionTypes.h").read_text()
+    return sorted(set(re.findall(rf"\bfmi{version}(\w+)TYPE\s*\(", text)))
+
+
+def test_fmi3_archive_layout(fmu_dir):
+    """FMI 3.0 archives: platform-tuple binary folders, documentation/index.html,
+    the same library as the FMI 2.0 archive."""
+    for ident in ("Gen3Plant", "Gen3Controller", "Gen3ClosedLoop"):
+        with zipfile.ZipFile(fmu_dir / "fmi3" / f"{ident}.fmu") as z3, \
+                zipfile.ZipFile(fmu_dir / f"{ident}.fmu") as z2:
+            n = z3.namelist()
+            assert n == sorted(n)
+            assert f"binaries/x86_64-linux/{ident}.so" in n
+            assert "documentation/index.html" in n and "documentation/diagram.svg" in n
+            md = ET.fromstring(z3.read("modelDescription.xml"))
+            assert md.get("fmiVersion") == "3.0"
+            assert md.find("CoSimulation").get("modelIdentifier") == ident
+            assert (md.find("ModelExchange") is not None) == (ident == "Gen3Plant")
+            assert z3.read(f"binaries/x86_64-linux/{ident}.so") == z2.read(f"binaries/linux64/{ident}.so")
+            if f"binaries/win64/{ident}.dll" in z2.namelist():
+                assert z3.read(f"binaries/x86_64-windows/{ident}.dll") == \
+                    z2.read(f"binaries/win64/{ident}.dll")
+
+
+def test_exports_every_fmi2_and_fmi3_function(plant_fmu, tmp_path):
+    """The library defines every function of fmi2Functions.h (44: common,
+    co-simulation, model exchange) and fmi3Functions.h (75) and no other
+    fmi* symbol."""
     with zipfile.ZipFile(plant_fmu) as z:
         z.extract("binaries/linux64/Gen3Plant.so", tmp_path)
     so = tmp_path / "binaries/linux64/Gen3Plant.so"
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True,
                          check=True).stdout
-    exported = sorted(set(re.findall(r" T (fmi2\w+)", out)))
-    assert len(exported) == 34, exported
+    for v, n in (("2", 44), ("3", 75)):
+        exported = sorted(set(re.findall(rf" T fmi{v}(\w+)", out)))
+        assert exported == fmi_header_functions(v), v
+        assert len(exported) == n
 
 
 def test_packing_is_reproducible(repo_root, fmu_dir, tmp_path):
@@ -123,11 +145,12 @@ def test_packing_is_reproducible(repo_root, fmu_dir, tmp_path):
     assert digests[0] == hashlib.sha256((fmu_dir / "Gen3Plant.fmu").read_bytes()).hexdigest()
 
 
-def test_every_fmu_ships_a_win64_binary_with_the_34_functions(fmu_dir, tmp_path):
+def test_every_fmu_ships_a_win64_binary_with_every_function(fmu_dir, tmp_path):
     """With MinGW installed (scripts/setup.sh), each .fmu also carries
-    binaries/win64/<id>.dll: a PE DLL exporting the 34 FMI 2.0 CS functions and
-    importing only Windows system DLLs (nothing an importer would miss). It is
-    not loaded here (no Windows); the Linux binary carries the behaviour tests."""
+    binaries/win64/<id>.dll: a PE DLL exporting the 44 FMI 2.0 and 75 FMI 3.0
+    functions and importing only Windows system DLLs (nothing an importer
+    would miss). It is not loaded here (no Windows); the Linux binary carries
+    the behaviour tests."""
     import shutil
     objdump = shutil.which("x86_64-w64-mingw32-objdump")
     if objdump is None:
@@ -145,8 +168,9 @@ def test_every_fmu_ships_a_win64_binary_with_the_34_functions(fmu_dir, tmp_path)
             dll.write_bytes(z.read(name))
         info = subprocess.run([objdump, "-p", str(dll)], capture_output=True, text=True, check=True).stdout
         assert "PE32+" in info or "pei-x86-64" in info
-        exported = set(re.findall(r"\b(fmi2[A-Za-z]+)\b", info))
-        assert len(exported) == 34, sorted(exported)
+        for v in ("2", "3"):
+            exported = sorted(set(re.findall(rf"\bfmi{v}([A-Za-z0-9]+)\b", info)))
+            assert exported == fmi_header_functions(v), (v, exported)
         imports = {m.lower() for m in re.findall(r"DLL Name: (\S+)", info)}
         assert imports <= system, imports - system
 
@@ -174,8 +198,11 @@ def test_gravity_compensation_holds_the_arm(plant_fmu, pin_model):
 
 def test_zero_torque_matches_pinocchio_aba_with_scipy(plant_fmu, pin_model):
     """The falling arm (zero torque) against Pinocchio's ABA integrated by
-    scipy's DOP853 (rtol 1e-12): the FMU's error is RK4's own, shown by its
-    fourth-order convergence as max_step goes from 1 ms to 0.25 ms."""
+    scipy's DOP853 (rtol 1e-12): with the fixed-step RK4 (integrator 1) the
+    FMU's error is RK4's own, shown by its fourth-order convergence as
+    max_step goes from 1 ms to 0.25 ms. (The default error-controlled
+    integrator splits some of these substeps, so its error does not scale
+    as h^4; its accuracy is tests/test_plant_friction.py's business.)"""
     model, data = pin_model
     t_end = 0.5
 
@@ -187,6 +214,7 @@ def test_zero_torque_matches_pinocchio_aba_with_scipy(plant_fmu, pin_model):
     for max_step in (1e-3, 2.5e-4):
         sv = start_values(Q0, QD0)
         sv["max_step"] = max_step
+        sv["integrator"] = 1
         res = simulate_fmu(str(plant_fmu), stop_time=t_end, output_interval=0.01, start_values=sv,
                            output=names("q") + names("qd") + names("ee_position", 3)
                            + names("ee_velocity", 3))

@@ -11,76 +11,51 @@ import math
 import threading
 import time
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
-from fmpy import extract, read_model_description  # noqa: E402
-from fmpy.fmi1 import FMICallException, calloc, free  # noqa: E402
-from fmpy.fmi2 import (  # noqa: E402
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy  # noqa: E402
+import fmi_harness  # noqa: E402  (scripts/fmi_harness.py)
+from fmi_harness import DISCARD, ERROR, OK  # noqa: E402
 
-OK, DISCARD, ERROR = 0, 2, 3
-TAU = list(range(1, 8))
-Q, QD, EE = list(range(101, 108)), list(range(111, 118)), list(range(121, 124))
-Q0, QD0 = list(range(201, 208)), list(range(211, 218))
-PAYLOAD_MASS, MAX_STEP = 221, 261
-OUT = Q + QD + EE + list(range(131, 134))
 H = 1e-3
+
+
+def _vrs_by_name():
+    """Value references by name, from the committed FMI 2.0 description
+    (the same file the archive carries; test_model_description_guid_... checks)."""
+    root = ET.parse(Path(__file__).resolve().parent.parent
+                    / "modelDescription/Gen3Plant/modelDescription.xml").getroot()
+    return {v.get("name"): int(v.get("valueReference")) for v in root.iter("ScalarVariable")}
+
+
+VR = _vrs_by_name()
+
+
+def refs(prefix, n=7):
+    return [VR[f"{prefix}[{i}]"] for i in range(1, n + 1)]
+
+
+TAU, Q, QD, EE = refs("tau"), refs("q"), refs("qd"), refs("ee_position", 3)
+Q0, QD0 = refs("q0"), refs("qd0")
+PAYLOAD_MASS, MAX_STEP = VR["payload_mass"], VR["max_step"]
+OUT = Q + QD + EE + refs("ee_velocity", 3)
 
 
 @pytest.fixture(scope="module")
 def unzipped(fmu_dir, tmp_path_factory):
-    fmu = fmu_dir / "Gen3Plant.fmu"
-    md = read_model_description(str(fmu))
-    return md, extract(str(fmu), str(tmp_path_factory.mktemp("plant")))
+    return fmi_harness.extract(fmu_dir / "Gen3Plant.fmu", tmp_path_factory.mktemp("plant"))
 
 
-class Slave:
-    """An FMU2Slave with a logger that records (status, category, message)."""
+class Slave(fmi_harness.Slave):
+    """The harness's FMI 2.0 instance of the plant (every log category on),
+    plus n steps at constant torque."""
 
     def __init__(self, unzipped, name="plant", guid=None, logging_on=True):
-        md, d = unzipped
-        self.messages = []
-
-        def log(_env, _name, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(cb))
-        self.cb = cb
-        self.fmu = FMU2Slave(guid=guid or md.guid, unzipDirectory=d,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
-
-    def start(self, params=None, stop=None):
-        if params:
-            self.fmu.setReal(list(params), list(params.values()))
-        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-        return self
-
-    def status(self, f, *args):
-        """Calls an fmpy method; the FMI status (fmpy raises above warning)."""
-        try:
-            f(*args)
-            return OK
-        except FMICallException as e:
-            return e.status
-
-    def errors(self):
-        return [m for s, _, m in self.messages if s == ERROR]
+        super().__init__(instance_name=name, extracted=unzipped, guid=guid, logging_on=logging_on,
+                         log_events=True)
 
     def run(self, t0, n, tau=None, h=H):
         """n steps of h from t0 with constant tau; outputs after each step."""
@@ -93,10 +68,6 @@ class Slave:
             t += h
             rows.append(self.fmu.getReal(OUT))
         return np.array(rows), t
-
-    def free(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
 
 
 PARAMS = {**{vr: x for vr, x in zip(Q0, [0.3, -0.6, 0.4, 1.2, -0.5, 0.8, 0.2])},
@@ -270,6 +241,7 @@ def test_every_bad_input_is_an_error_and_leaves_a_working_instance(unzipped):
         (F.setReal, [TAU[1]], [inf], "must be finite"),
         (F.setReal, [9999], [1.0], "unknown value reference 9999"),
         (F.getReal, [9999], "unknown value reference 9999"),
+        (F.setReal, [0], [1.0], "causality independent"),
         (F.getInteger, [TAU[0]], "is a Real, not a Integer"),
         (F.setReal, [Q[0]], [0.0], "only inputs and tunable parameters"),
         (F.setReal, [MAX_STEP], [2e-3], "fixed parameter"),
@@ -336,7 +308,7 @@ def test_out_of_range_parameters_and_illegal_order_before_init(unzipped):
     back_to_instantiated()
     assert s.status(F.doStep, 0.0, H) == ERROR
     back_to_instantiated()
-    s.start(stop=0.01)
+    s.start(stop_time=0.01)
     s.run(0.0, 10)
     n = len(s.messages)
     assert s.status(F.doStep, 0.01, H) == ERROR  # past stopTime
@@ -397,13 +369,19 @@ def test_instantiate_refuses_bad_arguments(unzipped):
     inst.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, vp,
                      ctypes.c_int, ctypes.c_int]
     inst.restype = vp
-    cb = ctypes.byref(s.cb)
+    cb = ctypes.byref(s.callbacks)
     guid = md.guid.encode()
-    assert inst(b"me", 0, guid, None, cb, 0, 1) is None  # fmi2ModelExchange
+    assert inst(b"me", 2, guid, None, cb, 0, 1) is None  # no such fmuType
     assert inst(b"", 1, guid, None, cb, 0, 1) is None
+    assert inst(b"  ", 1, guid, None, cb, 0, 1) is None  # blank name
     assert inst(b"x", 1, b"{nope}", None, cb, 0, 1) is None
     assert inst(b"x", 1, guid, None, None, 0, 1) is None  # NULL callbacks
-    assert sum("fmi2Instantiate" in m for m in s.errors()) == 3
+    assert sum("fmi2Instantiate" in m for m in s.errors()) == 4
+    # The plant is also a Model Exchange FMU (fmi2ModelExchange = 0).
+    me = inst(b"me", 0, guid, None, cb, 0, 1)
+    assert me is not None
+    s.fmu.dll.fmi2FreeInstance.argtypes = [vp]
+    s.fmu.dll.fmi2FreeInstance(me)
     ok = inst(b"x", 1, guid, None, cb, 0, 1)  # NULL resource location is fine
     assert ok is not None
     s.fmu.dll.fmi2FreeInstance.argtypes = [vp]

@@ -158,6 +158,50 @@ def test_matches_pinocchio_on_random_states(built_example, tmp_path, model_name,
     print(f"{model_name} seed {seed} dof {dof}: worst abs errors", {k: f"{v:.1e}" for k, v in worst.items()})
 
 
+def box_payload(rng):
+    """A random solid box (so physical): mass, centre (m, end-effector frame) and its
+    inertia about the centre in a random orientation (end-effector axes)."""
+    mass = rng.uniform(0.1, 3.0)
+    x, y, z = rng.uniform(0.02, 0.2, 3)
+    principal = np.diag([mass / 12 * (y * y + z * z), mass / 12 * (x * x + z * z), mass / 12 * (x * x + y * y)])
+    rot = pin.Quaternion(*rng.normal(size=4)).normalized().toRotationMatrix()
+    inertia = rot @ principal @ rot.T
+    inertia = 0.5 * (inertia + inertia.T)
+    return mass, rng.uniform(-0.1, 0.1, 3), inertia
+
+
+@pytest.mark.parametrize("model_name,seed,dof", [("gen3", 0, 7), ("random", 2, 7), ("random", 13, 3)])
+def test_payload_matches_pinocchio_appended_body(built_example, tmp_path, model_name, seed, dof):
+    """``ArmModel::with_payload`` merges the payload into the last link; Pinocchio instead
+    carries it as a body of its own appended to the last joint at the end-effector frame
+    (``appendBodyToJoint``). Every dynamic quantity agrees."""
+    rng = np.random.default_rng(500 + seed)
+    mass, com, inertia = box_payload(rng)
+    i = inertia
+    spec = [mass, *com, i[0, 0], i[0, 1], i[0, 2], i[1, 1], i[1, 2], i[2, 2]]
+    states = random_states(dof, 30, seed=77 + seed)
+    urdf = tmp_path / f"payload_{model_name}_{seed}.urdf"
+    states_file = tmp_path / "payload_states.json"
+    states_file.write_text(json.dumps({"states": states}))
+    args = ["--model", model_name, "--seed", str(seed), "--dof", str(dof), "--urdf", str(urdf),
+            "--states", str(states_file), "--payload", ",".join(repr(float(x)) for x in spec)]
+    out = subprocess.run(CARGO + args, cwd=ROOT, check=True, capture_output=True, text=True)
+    ours = json.loads(out.stdout)
+    model, _ = load_pin(urdf, ours["gravity"])
+    ee = model.frames[model.getFrameId("end_effector_link")]
+    model.appendBodyToJoint(ee.parentJoint, pin.Inertia(mass, np.array(com), np.array(inertia)), ee.placement)
+    data = model.createData()
+    bare, bare_data = load_pin(urdf, ours["gravity"])
+    link_frames = [f"link_{k}" for k in range(1, dof + 1)]
+    for s, r in zip(states, ours["results"]):
+        p = pin_values(model, data, s["q"], s["qd"], s["qdd"], s["tau"], link_frames, "end_effector_link")
+        for key in ("M", "G", "nle", "coriolis", "rnea", "aba", "kinetic_energy", "potential_energy", "T_ee"):
+            assert_close(r[key], p[key], f"{model_name} seed {seed} with payload: {key} at q={s['q']}")
+        # The payload matters at these states (the test can fail).
+        b = pin_values(bare, bare_data, s["q"], s["qd"], s["qdd"], s["tau"], link_frames, "end_effector_link")
+        assert np.max(np.abs(b["rnea"] - p["rnea"])) > 1e-3
+
+
 def test_project_gen3_urdf_is_kinovas(built_example, tmp_path):
     """Our Gen3 constants, written as URDF, give Kinova's URDF's kinematics and dynamics."""
     urdf, ours = run_ours(tmp_path, "gen3", 0, 7, [])

@@ -3,16 +3,11 @@ toppra (time-optimal) and ruckig (jerk-limited) on the paper's straight move,
 and against the closed form T* = (5C/λ)^(1/6)."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-
-import compare_trajectories as ct  # noqa: E402
+import compare_trajectories as ct  # scripts/compare_trajectories.py
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,7 @@
 //! alone, with FK of the same q already in the cache.
 //!
 //! Run: `cargo bench -p eapf-core --bench dynamics`.
+#![allow(missing_docs)] // criterion_group! defines an undocumented `pub fn`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use eapf_core::gen3::gen3;

@@ -5,6 +5,7 @@
 //! (synced into the planner), so nothing is cached between iterations.
 //!
 //! Run: `cargo bench -p eapf-core --bench planner`.
+#![allow(missing_docs)] // criterion_group! defines an undocumented `pub fn`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use eapf_core::collision::gen3_capsules;

@@ -202,8 +202,16 @@ fn plant_step<T: Hex>(
     qd: &SVector<T, DOF>,
     tau: &SVector<T, DOF>,
 ) -> Result<Vec<T>, Error> {
-    use eapf_core::plant::{Plant, PlantConfig};
-    let mut plant = Plant::new(model, *q, *qd, PlantConfig::default())?;
+    use eapf_core::plant::{Integrator, Plant, PlantConfig};
+    let mut plant = Plant::new(
+        model,
+        *q,
+        *qd,
+        PlantConfig {
+            integrator: Integrator::FixedRk4, // fixed cost: one RK4 step
+            ..PlantConfig::default()
+        },
+    )?;
     plant.step(tau, T::lit(1e-3))?;
     Ok(plant.q().iter().chain(plant.qd().iter()).copied().collect())
 }

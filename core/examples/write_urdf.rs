@@ -4,8 +4,14 @@
 //!
 //! ```text
 //! cargo run --release -p eapf-core --example write_urdf -- \
-//!     --model gen3|random [--seed S] [--dof N] --urdf OUT.urdf [--states STATES.json]
+//!     --model gen3|random [--seed S] [--dof N] --urdf OUT.urdf [--states STATES.json] \
+//!     [--payload m,cx,cy,cz,ixx,ixy,ixz,iyy,iyz,izz]
 //! ```
+//!
+//! With `--payload` (kg; m, end-effector frame; kg·m² about the centre, end-effector
+//! axes) the URDF is still the unloaded arm's, while the printed results are the
+//! loaded model's (`ArmModel::with_payload`), so the test can append the payload
+//! to the URDF's model in Pinocchio as a body of its own.
 //!
 //! `STATES.json` is `{"states": [{"q": [..], "qd": [..], "qdd": [..], "tau": [..]}, ..]}`
 //! (rad, rad/s, rad/s², N·m; N numbers each). The output has the model's
@@ -170,6 +176,14 @@ fn evaluate<const N: usize>(
 fn run<const N: usize>(model: &ArmModel<f64, N>, args: &Args) -> Result<Value, String> {
     let mut urdf = String::new();
     write_urdf(model, &args.robot_name(), &mut urdf).map_err(|e| e.to_string())?;
+    let loaded;
+    let model = match &args.payload {
+        Some(p) => {
+            loaded = model.with_payload(p).map_err(|e| format!("payload: {e}"))?;
+            &loaded
+        }
+        None => model,
+    };
     std::fs::write(&args.urdf, urdf).map_err(|e| format!("writing {}: {e}", args.urdf))?;
     let mut results = Vec::new();
     if let Some(path) = &args.states {
@@ -198,6 +212,27 @@ struct Args {
     dof: usize,
     urdf: String,
     states: Option<String>,
+    payload: Option<Payload<f64>>,
+}
+
+/// `m,cx,cy,cz,ixx,ixy,ixz,iyy,iyz,izz` (validated later by `with_payload`).
+fn parse_payload(text: &str) -> Result<Payload<f64>, String> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|e| format!("--payload: {e}"))
+        })
+        .collect::<Result<_, _>>()?;
+    let [m, cx, cy, cz, ixx, ixy, ixz, iyy, iyz, izz] = v[..] else {
+        return Err(format!("--payload needs 10 numbers, got {}", v.len()));
+    };
+    Ok(Payload {
+        mass: m,
+        com: Vector3::new(cx, cy, cz),
+        inertia: Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz),
+    })
 }
 
 impl Args {
@@ -216,6 +251,7 @@ impl Args {
             dof: 7,
             urdf: String::new(),
             states: None,
+            payload: None,
         };
         let mut it = std::env::args().skip(1);
         while let Some(flag) = it.next() {
@@ -226,6 +262,7 @@ impl Args {
                 "--dof" => a.dof = val()?.parse().map_err(|e| format!("--dof: {e}"))?,
                 "--urdf" => a.urdf = val()?,
                 "--states" => a.states = Some(val()?),
+                "--payload" => a.payload = Some(parse_payload(&val()?)?),
                 other => return Err(format!("unknown argument {other}")),
             }
         }

@@ -19,10 +19,11 @@
 //! queries report through a callback.
 
 use crate::error::Error;
-use crate::geometry::{Obstacle, SegmentQuery};
+use crate::geometry::{Obstacle, SegmentQuery, Shape};
 use crate::kinematics::{forward_kinematics, ArmData, Pose};
 use crate::model::ArmModel;
 use crate::scalar::Real;
+use crate::self_collision::{capsule_pair_clearance, SelfCollisionPairs, SelfPairClearance};
 use nalgebra::{SVector, Vector3};
 
 /// What a capsule is rigidly attached to.
@@ -109,10 +110,12 @@ impl<T: Real> LinkCapsule<T> {
     }
 }
 
-/// The arm's collision geometry: up to `C` capsules.
+/// The arm's collision geometry: up to `C` capsules and the pairs of them
+/// checked for self-collision.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmCapsules<T: Real, const C: usize> {
     capsules: heapless::Vec<LinkCapsule<T>, C>,
+    self_pairs: SelfCollisionPairs,
 }
 
 impl<T: Real, const C: usize> Default for ArmCapsules<T, C> {
@@ -122,10 +125,11 @@ impl<T: Real, const C: usize> Default for ArmCapsules<T, C> {
 }
 
 impl<T: Real, const C: usize> ArmCapsules<T, C> {
-    /// No capsules.
+    /// No capsules (and no self-collision pairs).
     pub fn new() -> Self {
         Self {
             capsules: heapless::Vec::new(),
+            self_pairs: SelfCollisionPairs::new(),
         }
     }
     /// Adds a capsule.
@@ -141,6 +145,20 @@ impl<T: Real, const C: usize> ArmCapsules<T, C> {
     pub fn capsules(&self) -> &[LinkCapsule<T>] {
         &self.capsules
     }
+    /// The capsule pairs checked for self-collision.
+    pub fn self_pairs(&self) -> &SelfCollisionPairs {
+        &self.self_pairs
+    }
+    /// Sets the capsule pairs checked for self-collision (replacing any).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when a pair names a capsule not held (the
+    /// geometry is then unchanged).
+    pub fn set_self_pairs(&mut self, pairs: SelfCollisionPairs) -> Result<(), Error> {
+        pairs.check_count(self.capsules.len())?;
+        self.self_pairs = pairs;
+        Ok(())
+    }
     /// Checks every attachment against a model of `N` links.
     ///
     /// # Errors
@@ -155,6 +173,33 @@ impl<T: Real, const C: usize> ArmCapsules<T, C> {
         }
         Ok(())
     }
+}
+
+/// A pair of things that can collide: an arm capsule and an obstacle, or two
+/// arm capsules (a self-collision pair). Indices as in [`ArmCapsules::capsules`]
+/// and the obstacle slice of the query.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Contact {
+    /// Capsule `capsule` and obstacle `obstacle`.
+    Obstacle {
+        /// Capsule index.
+        capsule: usize,
+        /// Obstacle index.
+        obstacle: usize,
+    },
+    /// Capsules `first < second` of a self-collision pair.
+    SelfPair {
+        /// Lower capsule index.
+        first: usize,
+        /// Higher capsule index.
+        second: usize,
+    },
+    /// A point (the planner's Cartesian goal) and obstacle `obstacle`.
+    Point {
+        /// Obstacle index.
+        obstacle: usize,
+    },
 }
 
 /// A capsule placed in the base frame.
@@ -304,7 +349,8 @@ impl<T: Real, const C: usize> CollisionData<T, C> {
     }
 
     /// Calls `f` with the closest pair of every (capsule, obstacle)
-    /// combination, capsule-major order.
+    /// combination, capsule-major order, except the pairs whose obstacle
+    /// exempts the capsule ([`Obstacle::exempts`]).
     ///
     /// # Errors
     /// [`Error::NumericalFailure`] if the geometry overflows (`f` may have
@@ -316,6 +362,9 @@ impl<T: Real, const C: usize> CollisionData<T, C> {
     ) -> Result<(), Error> {
         for (ci, w) in self.world.iter().enumerate() {
             for (oi, o) in obstacles.iter().enumerate() {
+                if o.exempts(ci) {
+                    continue;
+                }
                 f(&pair_of(ci, w, oi, o)?);
             }
         }
@@ -343,6 +392,9 @@ impl<T: Real, const C: usize> CollisionData<T, C> {
             let d = w.b - w.a;
             let dd = d.norm_squared();
             for (oi, o) in obstacles.iter().enumerate() {
+                if o.exempts(ci) {
+                    continue;
+                }
                 // clearance ≥ |c − axis| − R − r, with c, R the obstacle's bounding ball.
                 let reach = cutoff + o.bounding_radius() + w.radius;
                 if reach < T::zero() {
@@ -391,6 +443,46 @@ impl<T: Real, const C: usize> CollisionData<T, C> {
         }))
     }
 
+    /// Calls `f` with the clearance of every self-collision pair of
+    /// `capsules` (the geometry last placed by [`CollisionData::update`]), in
+    /// list order.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when a pair names a capsule not placed;
+    /// [`Error::NumericalFailure`] if the geometry overflows.
+    pub fn for_each_self_pair(
+        &self,
+        capsules: &ArmCapsules<T, C>,
+        mut f: impl FnMut(&SelfPairClearance<T>),
+    ) -> Result<(), Error> {
+        for (k, p) in capsules.self_pairs.pairs().iter().enumerate() {
+            let (Some(a), Some(b)) = (self.world.get(p.first), self.world.get(p.second)) else {
+                return Err(Error::OutOfRange("self-collision pair capsule index"));
+            };
+            let mut c = capsule_pair_clearance((p.first, a), (p.second, b))?;
+            c.pair = k;
+            f(&c);
+        }
+        Ok(())
+    }
+
+    /// The self-collision pair with the smallest clearance, `None` without
+    /// pairs.
+    ///
+    /// # Errors
+    /// As [`CollisionData::for_each_self_pair`].
+    pub fn self_clearance(
+        &self,
+        capsules: &ArmCapsules<T, C>,
+    ) -> Result<Option<SelfPairClearance<T>>, Error> {
+        let mut best: Option<SelfPairClearance<T>> = None;
+        self.for_each_self_pair(capsules, |p| match best {
+            Some(b) if b.clearance <= p.clearance => {}
+            _ => best = Some(*p),
+        })?;
+        Ok(best)
+    }
+
     /// `true` when any capsule touches or penetrates any obstacle
     /// (stops at the first such pair).
     ///
@@ -399,6 +491,9 @@ impl<T: Real, const C: usize> CollisionData<T, C> {
     pub fn in_collision(&self, obstacles: &[Obstacle<T>]) -> Result<bool, Error> {
         for (ci, w) in self.world.iter().enumerate() {
             for (oi, o) in obstacles.iter().enumerate() {
+                if o.exempts(ci) {
+                    continue;
+                }
                 if pair_of(ci, w, oi, o)?.clearance <= T::zero() {
                     return Ok(true);
                 }
@@ -456,7 +551,9 @@ pub fn arm_clearance<T: Real, const N: usize, const C: usize>(
 pub const GEN3_CAPSULE_COUNT: usize = 9;
 
 /// Offsets `c_i` (m) along z from the URDF joint frame `i` to the modified-DH
-/// frame `i`: the URDF joint origin is `(0, 0, −c_i)` in DH frame `i`.
+/// frame `i`: the URDF joint origin is `(0, 0, −c_i)` in DH frame `i`, and the
+/// axes agree, so a point `p` of URDF link frame `i` (for example a vertex of
+/// Kinova's link mesh) is `p + (0, 0, −c_i)` in DH frame `i`.
 /// Source: `shared/reference/gen3_reference.json` `model.modified_dh.c_shift`.
 pub const GEN3_C_SHIFT: [f64; 7] = [
     -0.12838,
@@ -468,20 +565,111 @@ pub const GEN3_C_SHIFT: [f64; 7] = [
     -0.061525,
 ];
 
-/// Capsule radii (m) of the Gen3 preset: base, shoulder, half arm 1, half arm
-/// 2, forearm, spherical wrist 1, spherical wrist 2, bracelet.
+/// Worst-case margin by which every vertex of Kinova's collision mesh of a
+/// Gen3 link lies inside its [`GEN3_CAPSULE_FIT`] capsule, m (the issue's
+/// requirement: at least 5 mm; proven by `core/tests/capsule_fit.rs` on the
+/// meshes in `core/tests/data/meshes/`).
+pub const GEN3_CAPSULE_MESH_MARGIN: f64 = 0.005;
+
+/// The Gen3 link capsules fitted to Kinova's collision meshes: per link
+/// `(a, b, radius)`, the axis endpoints in the attachment frame (the base frame
+/// for `base_link`, the modified-DH frame of the link otherwise) and the radius, m.
+/// Order: base, shoulder, half arm 1, half arm 2, forearm, spherical wrist 1,
+/// spherical wrist 2, bracelet.
 ///
-/// Source and assumption: Kinova's published Gen3 outer dimensions could not
-/// be retrieved here (the user guide's drawings were not in the searchable
-/// text). The figures are a third-party capsule fit to Kinova's collision
-/// meshes (`andres-r-blanco/Contact-Rich-Global-Planning`,
-/// `gen3_capsules_directory.py`: base 0.0552, shoulder 0.036, half arms 0.0365
-/// and 0.0399, forearm 0.0338, wrists 0.030 and 0.028, bracelet 0.040 m)
-/// rounded up and enlarged by a safety margin of at least 5 mm, and the
-/// large-actuator links taken alike (0.045 m) since they share the actuator
-/// ring. Our capsules run between joint origins, so they also cover the
-/// actuator housings that the fit splits between neighbours.
-pub const GEN3_CAPSULE_RADIUS: [f64; 8] = [0.060, 0.045, 0.045, 0.045, 0.040, 0.035, 0.035, 0.045];
+/// Source: generated by `scripts/fit_capsules.py` from Kinova's collision
+/// meshes (`Kinovarobotics/ros2_kortex` `kortex_description/arms/gen3/7dof/meshes/`,
+/// commit `1fdbef34`, BSD-3-Clause, © 2018 Kinova inc.; copies in
+/// `core/tests/data/meshes/`), each mesh moved from its URDF link frame into the
+/// DH frame by [`GEN3_C_SHIFT`]. Method: minimum-volume capsule over the mesh's
+/// convex-hull vertices with [`GEN3_CAPSULE_MESH_MARGIN`] (Nelder–Mead, then
+/// SLSQP), ends pulled in while the margin holds, endpoints rounded to 0.1 mm and
+/// the radius up to 0.1 mm. Worst vertex margin and volume against the mesh's
+/// convex hull per link: docs/e-apf.md §2.
+pub const GEN3_CAPSULE_FIT: [([f64; 3], [f64; 3], f64); 8] = [
+    // base_link: worst vertex margin 5.05 mm, volume 1.84× the mesh's convex hull
+    ([0.0001, 0.0, 0.1445], [-0.0045, 0.0, 0.0149], 0.0578),
+    // shoulder_link: worst vertex margin 5.04 mm, volume 1.73× the mesh's convex hull
+    ([0.0, 0.0, 0.0958], [0.0, -0.0078, 0.0], 0.0584),
+    // half_arm_1_link: worst vertex margin 5.01 mm, volume 1.63× the mesh's convex hull
+    ([0.0, -0.2124, 0.0], [0.0, 0.0038, -0.0127], 0.0525),
+    // half_arm_2_link: worst vertex margin 5.08 mm, volume 1.68× the mesh's convex hull
+    ([0.0, 0.0, 0.1806], [0.0, -0.0043, -0.0051], 0.0569),
+    // forearm_link: worst vertex margin 5.05 mm, volume 1.93× the mesh's convex hull
+    ([0.0, -0.1885, 0.0], [0.0, 0.0033, -0.0138], 0.0524),
+    // spherical_wrist_1_link: worst vertex margin 5.07 mm, volume 1.83× the mesh's convex hull
+    ([0.0, -0.0129, 0.0], [0.0, 0.0, 0.0761], 0.0481),
+    // spherical_wrist_2_link: worst vertex margin 5.06 mm, volume 1.70× the mesh's convex hull
+    ([0.0, -0.0010, -0.0195], [0.0, -0.1005, 0.0], 0.0441),
+    // bracelet_link (mesh bracelet_no_vision_link): worst vertex margin 5.02 mm,
+    // volume 2.25× the mesh's convex hull (nearly a ball)
+    ([0.0001, 0.0, 0.0257], [-0.0002, 0.0, 0.0258], 0.0522),
+];
+
+/// The Gen3 capsule pairs checked for self-collision (indices of
+/// [`gen3_capsules`]): every pair on non-adjacent bodies whose clearance can
+/// become negative within the joint limits.
+///
+/// Source: `scripts/self_collision_pairs.py` (the smallest capsule–capsule
+/// clearance over the joint ranges, by uniform sampling then bounded L-BFGS-B,
+/// with the capsules placed by Pinocchio on Kinova's URDF). Left out, with the
+/// reason:
+/// - adjacent bodies (base–shoulder, shoulder–half arm 1, …, wrist 2–bracelet):
+///   they share a joint, and the actuator housing at each joint belongs to one
+///   link's mesh, so their capsules overlap there by construction;
+/// - the end-effector point (capsule 8): it lies inside the bracelet capsule
+///   on the same link, so the bracelet's pairs cover it;
+/// - the 13 non-adjacent pairs the kinematics keep apart, smallest clearance
+///   found: base–half arm 1 1.3 mm (at the joint-2 limit), half arm 1–forearm
+///   8.6 mm, half arm 2–wrist 2 12.2 mm, forearm–wrist 2 13.0 mm,
+///   shoulder–wrist 1 16.3 mm, wrist 1–bracelet 22.6 mm, half arm 2–wrist 1
+///   26.0 mm, base–forearm 26.7 mm, half arm 1–wrist 1 29.2 mm,
+///   forearm–bracelet 30.2 mm, base–half arm 2 73.7 mm, shoulder–half arm 2
+///   80.8 mm, shoulder–forearm 93.7 mm. Their meshes therefore stay at least
+///   1.3 mm + 2 × 5 mm apart.
+///
+/// No non-adjacent pair overlaps at the zero pose. The test
+/// `core/tests/self_collision.rs` checks the list (each listed pair collides
+/// at its witness configuration, no left-out pair collides on 20 000 random
+/// configurations).
+pub const GEN3_SELF_COLLISION_PAIRS: [(usize, usize); 8] = [
+    (0, 5), // base_link / spherical_wrist_1_link: down to −95.5 mm
+    (0, 6), // base_link / spherical_wrist_2_link: down to −101.9 mm
+    (0, 7), // base_link / bracelet_link: down to −110.0 mm
+    (1, 6), // shoulder_link / spherical_wrist_2_link: down to −67.6 mm
+    (1, 7), // shoulder_link / bracelet_link: down to −110.6 mm
+    (2, 6), // half_arm_1_link / spherical_wrist_2_link: down to −30.1 mm
+    (2, 7), // half_arm_1_link / bracelet_link: down to −79.5 mm
+    (3, 7), // half_arm_2_link / bracelet_link: down to −13.9 mm
+];
+
+/// The Gen3's mounting table: the half-space z ≤ 0 of the base frame (the
+/// base's bottom face is the plane z = 0 of `base_link`, Kinova's URDF), with
+/// the base and shoulder capsules (0 and 1 of [`gen3_capsules`]) exempt.
+///
+/// Why exemptions rather than a shorter base capsule: the base capsule
+/// contains the base's mesh with the 5 mm margin, including the rim of its
+/// flat bottom face at z = 0, so it necessarily reaches 4.3 cm below the
+/// plane; the base is bolted to the table, so their contact is no collision.
+/// The shoulder turns only about the vertical joint-1 axis, so its clearance
+/// to the plane is a constant 0.131 m: it can never meet the table, and
+/// leaving it out keeps that constant out of the clearance figures. Every
+/// other capsule counts against the table.
+pub fn gen3_mounting_table<T: Real>() -> Obstacle<T> {
+    // Shape::half_space(+z, 0) is valid: a unit normal and a finite offset.
+    let table = Shape::HalfSpace(crate::geometry::HalfSpace::new_unchecked(
+        Vector3::z(),
+        T::zero(),
+    ));
+    Obstacle::fixed(table).with_exempt_capsules(GEN3_TABLE_EXEMPT_CAPSULES)
+}
+
+/// The capsules of [`gen3_capsules`] exempt from [`gen3_mounting_table`]
+/// (bit mask): the base (0) and the shoulder (1).
+pub const GEN3_TABLE_EXEMPT_CAPSULES: u32 = (1 << GEN3_BASE_CAPSULE) | (1 << 1);
+
+/// Index of the base capsule in [`gen3_capsules`].
+pub const GEN3_BASE_CAPSULE: usize = 0;
 
 /// Names of the Gen3 preset capsules (the URDF link names), then the
 /// end-effector point.
@@ -498,69 +686,48 @@ pub const GEN3_CAPSULE_NAMES: [&str; GEN3_CAPSULE_COUNT] = [
 ];
 
 /// The Kinova Gen3 7-DOF (as [`crate::gen3::gen3`]) as capsules, in order:
-/// 0. `base_link`, fixed: from the mounting plane (base-frame origin) to the
-///    joint-1 origin (0.15643 m up). It extends one radius below the plane.
-/// 1. `shoulder_link` … 6. `spherical_wrist_2_link`: on links 0…5, from the
-///    URDF origin of joint k to that of joint k+1 (k = 1…6).
-/// 7. `bracelet_link`: on link 6, from the joint-7 origin to the end-effector
-///    origin (0.061525 m beyond it, the tool frame of `gen3()`).
+/// 0. `base_link`, fixed (endpoints in the base frame, which is DH frame 0 of
+///    `gen3()`); it reaches about 4 cm below the mounting plane z = 0 because
+///    it contains the base's flat bottom edge with the margin.
+/// 1. `shoulder_link` … 7. `bracelet_link`: on links 0…6 (DH frames 1…7).
 /// 8. `end_effector_point`: the end-effector origin itself, radius 0 (the
-///    point the paper's end-effector distances refer to).
+///    point the paper's end-effector distances refer to; it lies inside the
+///    bracelet capsule).
 ///
-/// Endpoints derive from the modified-DH table [`crate::gen3::MDH`] and
-/// [`GEN3_C_SHIFT`]: joint `k+1`'s origin in DH frame `k` is
-/// `(a_k, 0, 0) + (d_{k+1} − c_{k+1}) · (0, −sin α_k, cos α_k)`; they reproduce
-/// the reference's `joint_origins_world`. Radii: [`GEN3_CAPSULE_RADIUS`].
+/// Capsules 0…7 are [`GEN3_CAPSULE_FIT`]: every vertex of Kinova's collision
+/// mesh of the link lies inside its capsule by at least
+/// [`GEN3_CAPSULE_MESH_MARGIN`] (5 mm), so a positive capsule clearance means
+/// the real link is at least 5 mm away.
 pub fn gen3_capsules<T: Real>() -> ArmCapsules<T, GEN3_CAPSULE_COUNT> {
-    use crate::gen3::MDH;
-    let v = |x: f64, y: f64, z: f64| Vector3::new(T::lit(x), T::lit(y), T::lit(z));
-    // Per joint k (0-based): the URDF joint origin in its own DH frame k, and
-    // the origin of URDF joint k+1 in DH frame k (from MDH row k+1).
-    let mut own = [Vector3::zeros(); 7];
-    for (o, c) in own.iter_mut().zip(GEN3_C_SHIFT.iter()) {
-        *o = v(0.0, 0.0, -c);
-    }
-    let mut next = [Vector3::zeros(); 7];
-    for ((n, row), c) in next.iter_mut().zip(MDH.iter()).zip(GEN3_C_SHIFT.iter()) {
-        let [alpha, a, _, d] = *row;
-        let s = d - c;
-        *n = v(a, -s * libm::sin(alpha), s * libm::cos(alpha));
-    }
-    let [o1, o2, o3, o4, o5, o6, o7] = own;
-    let [n1, n2, n3, n4, n5, n6, n7] = next;
-    let [r_base, r_sh, r_a1, r_a2, r_fa, r_w1, r_w2, r_br] = GEN3_CAPSULE_RADIUS.map(T::lit);
-    let [nm0, nm1, nm2, nm3, nm4, nm5, nm6, nm7, nm8] = GEN3_CAPSULE_NAMES;
-    let cap = |attachment, a, b, radius, name| LinkCapsule {
-        attachment,
-        a,
-        b,
-        radius,
-        name,
-    };
-    let caps = [
-        // Frame 0 is the base frame for gen3() (identity base pose).
-        cap(Attachment::Base, Vector3::zeros(), n1, r_base, nm0),
-        cap(Attachment::Link(0), o1, n2, r_sh, nm1),
-        cap(Attachment::Link(1), o2, n3, r_a1, nm2),
-        cap(Attachment::Link(2), o3, n4, r_a2, nm3),
-        cap(Attachment::Link(3), o4, n5, r_fa, nm4),
-        cap(Attachment::Link(4), o5, n6, r_w1, nm5),
-        cap(Attachment::Link(5), o6, n7, r_w2, nm6),
-        // The tool frame of gen3() has no translation: the end effector is the
-        // origin of DH frame 7 (gen3_reference.json `model.modified_dh.T_tool`).
-        cap(Attachment::Link(6), o7, Vector3::zeros(), r_br, nm7),
-        cap(
-            Attachment::Link(6),
-            Vector3::zeros(),
-            Vector3::zeros(),
-            T::zero(),
-            nm8,
-        ),
-    ];
+    let v = |p: [f64; 3]| Vector3::new(T::lit(p[0]), T::lit(p[1]), T::lit(p[2]));
     let mut out = ArmCapsules::new();
-    for c in caps {
-        // Capacity GEN3_CAPSULE_COUNT equals the number pushed.
-        let _ = out.capsules.push(c);
+    for (k, (a, b, r)) in GEN3_CAPSULE_FIT.iter().enumerate() {
+        let attachment = if k == 0 {
+            Attachment::Base
+        } else {
+            Attachment::Link(k - 1)
+        };
+        // Capacity GEN3_CAPSULE_COUNT (9) > the 8 fitted capsules.
+        let _ = out.capsules.push(LinkCapsule {
+            attachment,
+            a: v(*a),
+            b: v(*b),
+            radius: T::lit(*r),
+            name: GEN3_CAPSULE_NAMES[k],
+        });
+    }
+    // The tool frame of gen3() has no translation: the end effector is the
+    // origin of DH frame 7 (gen3_reference.json `model.modified_dh.T_tool`).
+    let _ = out.capsules.push(LinkCapsule {
+        attachment: Attachment::Link(6),
+        a: Vector3::zeros(),
+        b: Vector3::zeros(),
+        radius: T::zero(),
+        name: GEN3_CAPSULE_NAMES[8],
+    });
+    for (i, j) in GEN3_SELF_COLLISION_PAIRS {
+        // Distinct, in range and unique (checked by core/tests/self_collision.rs).
+        let _ = out.self_pairs.push(i, j);
     }
     out
 }

@@ -5,58 +5,84 @@
 //! (Craig, *Introduction to Robotics*, §6.5, modified DH), written about each
 //! link frame's origin with the link's first moment of mass so no centre-of-mass
 //! acceleration is formed. The mass matrix is the composite-rigid-body algorithm
-//! (composites in link frames, moments transferred in the base frame). Forward dynamics solves `M q̈ = τ − (C q̇ + G)` by a
-//! fixed-size Cholesky factorisation.
+//! (composites and their momenta in link frames). Both need only the joint
+//! angles' sines and cosines, never the link poses, and apply each joint
+//! rotation `Rx(α) Rz(θ)` without forming it (right-angle twists permute axes).
+//! Forward dynamics solves `M q̈ = τ − (C q̇ + G)` by a fixed-size Cholesky
+//! factorisation.
 
 use crate::error::Error;
-use crate::kinematics::{ensure_kinematics, ArmData};
+use crate::kinematics::{ensure_joint_trig, ensure_kinematics, ArmData, Twist};
 use crate::model::ArmModel;
 use crate::scalar::Real;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-/// The inner RNEA. `with_gravity` adds the model's gravity; `qd`/`qdd` may be
-/// `None` for zero. Assumes the kinematics of `q` are cached in `data`.
-fn rnea_inner<T: Real, const N: usize>(
+/// The inner RNEA, specialised at compile time: `VEL` includes the joint
+/// velocities `qd`, `ACC` the accelerations `qdd`, `GRAV` the model's gravity
+/// (an argument left out is read as zero and never touched). Assumes the
+/// kinematics of `q` are cached in `data`.
+fn rnea_inner<T: Real, const N: usize, const VEL: bool, const ACC: bool, const GRAV: bool>(
     model: &ArmModel<T, N>,
     data: &mut ArmData<T, N>,
-    qd: Option<&SVector<T, N>>,
-    qdd: Option<&SVector<T, N>>,
-    with_gravity: bool,
+    qd: &SVector<T, N>,
+    qdd: &SVector<T, N>,
 ) -> SVector<T, N> {
     let mut w_prev = Vector3::<T>::zeros();
     let mut dw_prev = Vector3::<T>::zeros();
-    let mut dv_prev = if with_gravity {
+    let mut dv_prev = if GRAV {
         -model.gravity_frame0
     } else {
         Vector3::zeros()
     };
-    // Outward: velocities and accelerations of each link frame, in that frame.
+    // Outward: velocities and accelerations of each link frame, in that frame,
+    // then the force and moment (about the frame origin) of the link's motion.
     for i in 0..N {
-        let rt = data.local_rot[i].transpose();
+        let rot = data.joint_rotation(model, i);
         let p = &model.origin_in_parent[i];
-        let qdi = qd.map_or(T::zero(), |v| v[i]);
-        let qddi = qdd.map_or(T::zero(), |v| v[i]);
-        let wr = rt * w_prev;
-        let mut w = wr;
-        w[2] += qdi;
-        let mut dw = rt * dw_prev;
-        // (Rᵀω) × (q̇ z) = q̇ (wr_y, −wr_x, 0)
-        dw[0] += wr[1] * qdi;
-        dw[1] -= wr[0] * qdi;
-        dw[2] += qddi;
-        let dv = rt * (dw_prev.cross(p) + w_prev.cross(&w_prev.cross(p)) + dv_prev);
+        // Acceleration of frame i's origin, in frame i−1.
+        let mut a_origin = dv_prev;
+        if VEL || ACC {
+            a_origin += dw_prev.cross(p);
+        }
+        if VEL {
+            a_origin += w_prev.cross(&w_prev.cross(p));
+        }
+        // The previous frame's ω, α and this origin's acceleration in frame i.
+        let [dv, mut dw, mut w] = if VEL {
+            rot.in_child_all([&a_origin, &dw_prev, &w_prev])
+        } else if ACC {
+            let [dv, dw] = rot.in_child_all([&a_origin, &dw_prev]);
+            [dv, dw, w_prev]
+        } else {
+            [rot.in_child(&a_origin), dw_prev, w_prev]
+        };
         let m = model.links()[i].mass;
         let h = &model.first_moment[i];
         let io = &model.inertia_origin[i];
         // Newton–Euler about the frame origin: F = m a_o + α×h + ω×(ω×h),
         // N_o = I_o α + ω×(I_o ω) + h×a_o.
-        data.force[i] = dv * m + dw.cross(h) + w.cross(&w.cross(h));
-        data.moment[i] = io * dw + w.cross(&(io * w)) + h.cross(&dv);
-        data.omega[i] = w;
-        data.domega[i] = dw;
-        data.dv[i] = dv;
-        w_prev = w;
-        dw_prev = dw;
+        let mut force = dv * m;
+        let mut moment = h.cross(&dv);
+        if VEL || ACC {
+            if VEL {
+                let qdi = qd[i];
+                // (Rᵀω) × (q̇ z) = q̇ (w_y, −w_x, 0)
+                dw[0] += w[1] * qdi;
+                dw[1] -= w[0] * qdi;
+                w[2] += qdi;
+                force += w.cross(&w.cross(h));
+                moment += w.cross(&(io * w));
+                w_prev = w;
+            }
+            if ACC {
+                dw[2] += qdd[i];
+            }
+            force += dw.cross(h);
+            moment += io * dw;
+            dw_prev = dw;
+        }
+        data.force[i] = force;
+        data.moment[i] = moment;
         dv_prev = dv;
     }
     // Inward: forces and moments transmitted by each joint.
@@ -64,17 +90,14 @@ fn rnea_inner<T: Real, const N: usize>(
     let mut f_next = Vector3::<T>::zeros();
     let mut n_next = Vector3::<T>::zeros();
     for i in (0..N).rev() {
-        let (f, n) = if i + 1 < N {
-            let r = &data.local_rot[i + 1];
-            let fr = r * f_next;
-            let p = &model.origin_in_parent[i + 1];
-            (
-                data.force[i] + fr,
-                data.moment[i] + r * n_next + p.cross(&fr),
-            )
-        } else {
-            (data.force[i], data.moment[i])
-        };
+        let mut f = data.force[i];
+        let mut n = data.moment[i];
+        if i + 1 < N {
+            let rot = data.joint_rotation(model, i + 1);
+            let [fr, nr] = rot.in_parent_all([&f_next, &n_next]);
+            f += fr;
+            n += nr + model.origin_in_parent[i + 1].cross(&fr);
+        }
         tau[i] = n[2];
         f_next = f;
         n_next = n;
@@ -115,8 +138,11 @@ pub fn rnea<T: Real, const N: usize>(
 ) -> Result<SVector<T, N>, Error> {
     check(model, qd, "joint velocities qd")?;
     check(model, qdd, "joint accelerations qdd")?;
-    ensure_kinematics(model, data, q)?;
-    check_out(rnea_inner(model, data, Some(qd), Some(qdd), true), "rnea")
+    ensure_joint_trig(model, data, q)?;
+    check_out(
+        rnea_inner::<T, N, true, true, true>(model, data, qd, qdd),
+        "rnea",
+    )
 }
 
 /// Nonlinear effects `C(q, q̇) q̇ + G(q)` (N·m).
@@ -127,9 +153,9 @@ pub fn nonlinear_effects<T: Real, const N: usize>(
     qd: &SVector<T, N>,
 ) -> Result<SVector<T, N>, Error> {
     check(model, qd, "joint velocities qd")?;
-    ensure_kinematics(model, data, q)?;
+    ensure_joint_trig(model, data, q)?;
     check_out(
-        rnea_inner(model, data, Some(qd), None, true),
+        rnea_inner::<T, N, true, false, true>(model, data, qd, qd),
         "nonlinear effects",
     )
 }
@@ -140,8 +166,12 @@ pub fn gravity_torque<T: Real, const N: usize>(
     data: &mut ArmData<T, N>,
     q: &SVector<T, N>,
 ) -> Result<SVector<T, N>, Error> {
-    ensure_kinematics(model, data, q)?;
-    check_out(rnea_inner(model, data, None, None, true), "gravity torque")
+    ensure_joint_trig(model, data, q)?;
+    let z = SVector::zeros();
+    check_out(
+        rnea_inner::<T, N, false, false, true>(model, data, &z, &z),
+        "gravity torque",
+    )
 }
 
 /// Coriolis and centrifugal torque `C(q, q̇) q̇` (N·m), gravity excluded.
@@ -152,25 +182,25 @@ pub fn coriolis_torque<T: Real, const N: usize>(
     qd: &SVector<T, N>,
 ) -> Result<SVector<T, N>, Error> {
     check(model, qd, "joint velocities qd")?;
-    ensure_kinematics(model, data, q)?;
+    ensure_joint_trig(model, data, q)?;
     check_out(
-        rnea_inner(model, data, Some(qd), None, false),
+        rnea_inner::<T, N, true, false, false>(model, data, qd, qd),
         "coriolis torque",
     )
 }
 
 /// Joint-space mass matrix `M(q)` (kg·m², symmetric positive definite) by the
-/// composite-rigid-body algorithm.
+/// composite-rigid-body algorithm (in link frames).
 pub fn mass_matrix<T: Real, const N: usize>(
     model: &ArmModel<T, N>,
     data: &mut ArmData<T, N>,
     q: &SVector<T, N>,
 ) -> Result<SMatrix<T, N, N>, Error> {
-    ensure_kinematics(model, data, q)?;
+    ensure_joint_trig(model, data, q)?;
     let mut m = SMatrix::<T, N, N>::zeros();
     crba_inner(model, data, &mut m);
     // A sum is finite only if every term is (NaN and ±inf propagate).
-    if m.sum().finite() {
+    if m.as_slice().iter().fold(T::zero(), |a, x| a + *x).finite() {
         Ok(m)
     } else {
         Err(Error::NumericalFailure("mass matrix"))
@@ -221,16 +251,43 @@ impl<T: Real> Sym3<T> {
             yz: s * self.xz + c * self.yz,
         }
     }
-    /// `Rx(α) I Rx(α)ᵀ` for `c = cos α`, `s = sin α`.
-    fn rotate_x(self, c: T, s: T) -> Self {
-        let (cc, ss, cs) = (c * c, s * s, c * s);
-        Self {
-            xx: self.xx,
-            yy: cc * self.yy - (cs + cs) * self.yz + ss * self.zz,
-            zz: ss * self.yy + (cs + cs) * self.yz + cc * self.zz,
-            xy: c * self.xy - s * self.xz,
-            xz: s * self.xy + c * self.xz,
-            yz: cs * (self.yy - self.zz) + (cc - ss) * self.yz,
+    /// `Rx(α) I Rx(α)ᵀ` for a twist of kind `tw`, `c = cos α`, `s = sin α`
+    /// (right angles permute and negate entries).
+    fn rotate_x(self, tw: Twist, c: T, s: T) -> Self {
+        match tw {
+            Twist::Zero => self,
+            Twist::Pi => Self {
+                xy: -self.xy,
+                xz: -self.xz,
+                ..self
+            },
+            Twist::PlusHalfPi => Self {
+                xx: self.xx,
+                yy: self.zz,
+                zz: self.yy,
+                xy: -self.xz,
+                xz: self.xy,
+                yz: -self.yz,
+            },
+            Twist::MinusHalfPi => Self {
+                xx: self.xx,
+                yy: self.zz,
+                zz: self.yy,
+                xy: self.xz,
+                xz: -self.xy,
+                yz: -self.yz,
+            },
+            Twist::General => {
+                let (cc, ss, cs) = (c * c, s * s, c * s);
+                Self {
+                    xx: self.xx,
+                    yy: cc * self.yy - (cs + cs) * self.yz + ss * self.zz,
+                    zz: ss * self.yy + (cs + cs) * self.yz + cc * self.zz,
+                    xy: c * self.xy - s * self.xz,
+                    xz: s * self.xy + c * self.xz,
+                    yz: cs * (self.yy - self.zz) + (cc - ss) * self.yz,
+                }
+            }
         }
     }
     /// Third column, `I e_z`.
@@ -249,9 +306,8 @@ fn crba_inner<T: Real, const N: usize>(
     // inertia I_o), which keeps the sums well conditioned in f32. Moving it into
     // the parent frame rotates by R = Rx(α) Rz(θ) as two axis rotations of the
     // symmetric inertia. For q̇_i = 1 its momentum is f = z × h and its angular
-    // momentum about the origin n = I_o z; both are rotated to the base frame
-    // once, and the moment is transferred to joint j ≤ i by a cross product:
-    // M[j][i] = z_j·(n_i + (p_i − p_j) × f_i).
+    // momentum about the origin n = I_o z; M[j][i] (j ≤ i) is z_j · n moved to
+    // frame j. Everything stays in link frames: no link poses are needed.
     let mut m_c = T::zero();
     let mut h_c = Vector3::<T>::zeros();
     let mut i_c = Sym3 {
@@ -267,12 +323,12 @@ fn crba_inner<T: Real, const N: usize>(
             // Move the composite of i+1 from frame i+1 into frame i:
             // I' = R I Rᵀ + m(|p|²1 − p pᵀ) + 2(p·hr)1 − hr pᵀ − p hrᵀ, hr = R h.
             let k = i + 1;
-            let (ct, st) = (data.cos_theta[k], data.sin_theta[k]);
-            let (ca, sa) = (model.cos_alpha[k], model.sin_alpha[k]);
+            let rot = data.joint_rotation(model, k);
+            let (ct, st) = rot.joint_cos_sin();
+            let (tw, sa, ca) = rot.twist();
             let p = &model.origin_in_parent[k];
-            let hz = Vector3::new(ct * h_c[0] - st * h_c[1], st * h_c[0] + ct * h_c[1], h_c[2]);
-            let hr = Vector3::new(hz[0], ca * hz[1] - sa * hz[2], sa * hz[1] + ca * hz[2]);
-            let r = i_c.rotate_z(ct, st).rotate_x(ca, sa);
+            let hr = rot.in_parent(&h_c);
+            let r = i_c.rotate_z(ct, st).rotate_x(tw, ca, sa);
             let d = p.dot(p) * m_c + (p.dot(&hr) + p.dot(&hr));
             let two = T::lit(2.0);
             i_c = Sym3 {
@@ -288,23 +344,24 @@ fn crba_inner<T: Real, const N: usize>(
         m_c += model.links()[i].mass;
         h_c += model.first_moment[i];
         i_c = i_c.add(&Sym3::from_matrix(&model.inertia_origin[i]));
-        let rot = &data.world[i].rot;
-        // Local z × h = (−h_y, h_x, 0); I_o z is the third column of I_o.
-        let f_local = Vector3::new(-h_c[1], h_c[0], T::zero());
-        data.crba_axis[i] = crate::kinematics::axis_z(rot);
-        data.crba_momentum[i] = rot * f_local;
-        data.crba_angular[i] = rot * i_c.column_z();
+        // For q̇_i = 1 (ω = z): momentum z × h = (−h_y, h_x, 0), angular
+        // momentum about the origin I_o z (third column).
+        data.crba_momentum[i] = Vector3::new(-h_c[1], h_c[0], T::zero());
+        data.crba_angular[i] = i_c.column_z();
     }
+    // M[j][i] is the z component, in frame j, of composite i's angular momentum
+    // moved down the chain frame by frame: n' = R n + p × (R f), f' = R f.
     for i in 0..N {
-        let f = data.crba_momentum[i];
-        let n = data.crba_angular[i];
-        let pi = data.world[i].pos;
-        out[(i, i)] = data.crba_axis[i].dot(&n);
-        for j in 0..i {
-            let moment = n + (pi - data.world[j].pos).cross(&f);
-            let mji = data.crba_axis[j].dot(&moment);
-            out[(j, i)] = mji;
-            out[(i, j)] = mji;
+        let mut f = data.crba_momentum[i];
+        let mut n = data.crba_angular[i];
+        out[(i, i)] = n[2];
+        for j in (0..i).rev() {
+            let rot = data.joint_rotation(model, j + 1);
+            let [fr, nr] = rot.in_parent_all([&f, &n]);
+            n = nr + model.origin_in_parent[j + 1].cross(&fr);
+            f = fr;
+            out[(j, i)] = n[2];
+            out[(i, j)] = n[2];
         }
     }
 }
@@ -339,16 +396,16 @@ pub fn kinetic_energy<T: Real, const N: usize>(
     qd: &SVector<T, N>,
 ) -> Result<T, Error> {
     check(model, qd, "joint velocities qd")?;
-    ensure_kinematics(model, data, q)?;
+    ensure_joint_trig(model, data, q)?;
     let mut w = Vector3::<T>::zeros();
     let mut v = Vector3::<T>::zeros(); // velocity of the frame origin, frame coordinates
     let half = T::lit(0.5);
     let mut e = T::zero();
     for i in 0..N {
-        let rt = data.local_rot[i].transpose();
+        let rot = data.joint_rotation(model, i);
         let p = &model.origin_in_parent[i];
-        v = rt * (v + w.cross(p));
-        w = rt * w;
+        v = rot.in_child(&(v + w.cross(p)));
+        w = rot.in_child(&w);
         w[2] += qd[i];
         let l = &model.links()[i];
         // E = ½ m |v_o|² + m v_o·(ω × c) + ½ ωᵀ I_o ω

@@ -8,10 +8,12 @@ pub enum Error {
     /// An input (state, parameter or obstacle) holds NaN or infinity. The
     /// string names the input.
     NonFinite(&'static str),
-    /// A link mass is negative (the index is the 0-based link).
+    /// A link mass is negative (the index is the 0-based link, or
+    /// [`crate::payload::PAYLOAD`] for the end-effector payload).
     NegativeMass(usize),
     /// A link's inertia tensor about its centre of mass is not symmetric
-    /// positive definite or violates the triangle inequality.
+    /// positive definite or violates the triangle inequality (the index as
+    /// for [`Error::NegativeMass`]).
     InertiaNotPositiveDefinite(usize),
     /// A parameter is outside its documented range. The string names it.
     OutOfRange(&'static str),
@@ -26,13 +28,26 @@ pub enum Error {
     Infeasible(&'static str),
     /// A function was called in a state that does not allow it.
     InvalidState(&'static str),
+    /// The planner's start configuration is closer than the collision margin
+    /// to an obstacle, the table or the arm itself (the pair is named).
+    StartInCollision(crate::collision::Contact),
+    /// The goal (configuration, or Cartesian point) is closer than the
+    /// collision margin to an obstacle, the table or the arm itself.
+    GoalInCollision(crate::collision::Contact),
 }
 
 impl core::fmt::Display for Error {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             Error::NonFinite(what) => write!(f, "non-finite value in {what}"),
+            Error::NegativeMass(crate::payload::PAYLOAD) => {
+                write!(f, "the payload has a negative mass")
+            }
             Error::NegativeMass(i) => write!(f, "link {i} has a negative mass"),
+            Error::InertiaNotPositiveDefinite(crate::payload::PAYLOAD) => write!(
+                f,
+                "the payload inertia is neither zero nor symmetric positive definite"
+            ),
             Error::InertiaNotPositiveDefinite(i) => {
                 write!(f, "link {i} inertia is not symmetric positive definite")
             }
@@ -42,6 +57,8 @@ impl core::fmt::Display for Error {
             Error::NumericalFailure(what) => write!(f, "numerical failure in {what}"),
             Error::Infeasible(what) => write!(f, "infeasible: {what}"),
             Error::InvalidState(what) => write!(f, "invalid state: {what}"),
+            Error::StartInCollision(c) => write!(f, "start configuration in collision: {c:?}"),
+            Error::GoalInCollision(c) => write!(f, "goal in collision: {c:?}"),
         }
     }
 }

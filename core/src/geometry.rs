@@ -17,32 +17,36 @@
 //!   is attained, and the point query there. For a segment that crosses the
 //!   solid this is the deepest point of the segment (most negative distance).
 //!
-//! Sphere and capsule queries are exact (closed form; segment–segment closest
-//! points for the capsule). Cylinder and box segment queries minimise the
-//! signed distance along the segment by golden-section search: the signed
-//! distance of a convex solid is a convex function of space, hence of `t`, so
-//! the bracket always holds a minimiser. After [`GOLDEN_SECTION_EVALUATIONS`]
-//! evaluations the bracket is `0.618^(E−1) ≤ 3.0e-8` wide in `t`, and because
-//! the signed distance is 1-Lipschitz the reported distance exceeds the true
-//! minimum by at most `3.0e-8 · |b − a|` (3.0e-8 m per metre of segment),
-//! plus rounding. Point queries are exact for every shape.
+//! Every segment query is computed without searching along the segment.
+//! Sphere and capsule: closed form (the segment point nearest the centre;
+//! segment–segment closest points). Half-space: the signed distance is
+//! linear along the segment, so its minimum is at an end. Cylinder and box:
+//! exact piecewise minimisation of the signed distance along the segment
+//! (`segment_distance`: closed forms on every piece; the rim of a cylinder
+//! solves its quartic stationarity condition by safeguarded Newton to 4 ulp
+//! of `t`), followed by the exact point query at the minimiser. The reported
+//! distance is the exact signed distance of a point of the segment, so it is
+//! never below the true minimum by more than rounding, and exceeds it by at
+//! most [`SEGMENT_QUERY_RELATIVE_ERROR`] times the scale of the query (proven
+//! against a brute-force reference in `core/tests/geometry_closed_forms.rs`).
+//! Point queries are exact for every shape.
 //!
 //! Every query is finite for finite input, including points at the centre, on
 //! the axis, on the surface, on edges and corners, and zero-length segments.
 
 use crate::error::Error;
 use crate::scalar::Real;
+use crate::segment_distance::{segment_box_parameter, segment_cylinder_parameter};
 use nalgebra::{Matrix3, Vector3};
 
-/// Number of signed-distance evaluations of the golden-section search used by
-/// cylinder and box segment queries. Bracket width after the search:
-/// `0.6180339887^(E−1)` = 2.9e-8 (in the segment parameter `t`).
-pub const GOLDEN_SECTION_EVALUATIONS: usize = 37;
-
-/// Bound on the golden-section error in the segment parameter `t` (the final
-/// bracket width): the reported segment distance exceeds the exact minimum by
-/// at most `GOLDEN_SECTION_T_TOLERANCE · |b − a|` metres (plus rounding).
-pub const GOLDEN_SECTION_T_TOLERANCE: f64 = 3.0e-8;
+/// Bound on the error of a cylinder or box segment query, relative to the
+/// query's scale `S = max(|a − c|, |b − c|) + r` (`c` the shape's centre, `r`
+/// its bounding radius): in f64 the reported distance is within
+/// `SEGMENT_QUERY_RELATIVE_ERROR · S` of the minimum over the segment, in f32
+/// within that times `ε_f32 / ε_f64` (1.1e-6·S). It is rounding of the
+/// reduced coordinates, about 9 ε; measured worst 2.6e-16·S (f64) and
+/// 3.6e-7·S (f32) in `core/tests/geometry_closed_forms.rs`, which proves it.
+pub const SEGMENT_QUERY_RELATIVE_ERROR: f64 = 2.0e-15;
 
 /// Result of a point query against a solid.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -98,6 +102,16 @@ pub struct Cuboid<T: Real> {
     half_extents: Vector3<T>,
 }
 
+/// A half-space: the solid `{x : n·x ≤ offset}` below the plane
+/// `n·x = offset`, with `n` the unit normal pointing *out of* the solid (into
+/// free space). A mounting table at z = 0 is `n = +z`, `offset = 0`: the solid
+/// is everything at or below z = 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HalfSpace<T: Real> {
+    normal: Vector3<T>,
+    offset: T,
+}
+
 /// A capsule: all points within `radius` of the segment `a`–`b`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Capsule<T: Real> {
@@ -108,7 +122,7 @@ pub struct Capsule<T: Real> {
 
 /// A convex obstacle shape. Build it with the validating constructors
 /// ([`Shape::sphere`], [`Shape::cylinder`], [`Shape::cylinder_z`],
-/// [`Shape::cuboid`], [`Shape::capsule`]).
+/// [`Shape::cuboid`], [`Shape::capsule`], [`Shape::half_space`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape<T: Real> {
     /// A ball.
@@ -119,15 +133,25 @@ pub enum Shape<T: Real> {
     Cuboid(Cuboid<T>),
     /// A capsule.
     Capsule(Capsule<T>),
+    /// A half-space (an unbounded solid: a floor, a table, a wall).
+    HalfSpace(HalfSpace<T>),
 }
 
-/// An obstacle: a shape moving with constant linear velocity (no rotation).
+/// An obstacle: a shape moving with constant linear velocity (no rotation),
+/// and the arm capsules it does not count against.
+///
+/// *Exempt capsules*: bit `k` of [`Obstacle::exempt_capsules`] set means arm
+/// capsule `k` ignores this obstacle (no clearance, no force, never a
+/// collision). For fixtures the arm is built onto, such as the mounting table
+/// under the base (see [`crate::collision::gen3_mounting_table`]). Capsules
+/// with index ≥ 32 cannot be exempted.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Obstacle<T: Real> {
     shape: Shape<T>,
     velocity: Vector3<T>,
     /// Radius of a ball about [`Shape::centre`] that contains the shape, m.
     bounding_radius: T,
+    exempt_capsules: u32,
 }
 
 // ---------------------------------------------------------------- helpers
@@ -256,73 +280,30 @@ pub fn segment_segment_params<T: Real>(
     (s, t)
 }
 
-/// Golden-section minimisation of a convex `f` over `[0, 1]`: returns the
-/// best evaluated `(t, f(t))` after [`GOLDEN_SECTION_EVALUATIONS`] calls.
-fn golden_section<T: Real, R: Copy>(mut f: impl FnMut(T) -> (T, R)) -> (T, T, R) {
-    // 1/φ = (√5 − 1)/2.
-    let inv_phi = T::lit(0.618_033_988_749_894_8);
-    let (mut lo, mut hi) = (T::zero(), T::one());
-    let mut c = hi - inv_phi;
-    let mut d = inv_phi;
-    let (mut fc, mut rc) = f(c);
-    let (mut fd, mut rd) = f(d);
-    for _ in 2..GOLDEN_SECTION_EVALUATIONS {
-        if fc <= fd {
-            // A minimiser lies in [lo, d] (convexity; also when fc == fd).
-            hi = d;
-            d = c;
-            fd = fc;
-            rd = rc;
-            c = hi - inv_phi * (hi - lo);
-            (fc, rc) = f(c);
-        } else {
-            lo = c;
-            c = d;
-            fc = fd;
-            rc = rd;
-            d = lo + inv_phi * (hi - lo);
-            (fd, rd) = f(d);
-        }
-    }
-    if fc <= fd {
-        (c, fc, rc)
-    } else {
-        (d, fd, rd)
-    }
-}
-
-/// Shared segment query by golden section over a point query, also checking
-/// the two endpoints (the minimum of a convex function on `[0, 1]` may sit at
-/// an end, which the interior search only approaches).
-fn segment_by_search<T: Real>(
+/// Segment query by exact minimisation: `param(a, d)` returns the parameter
+/// of the minimiser for a non-degenerate segment; the point query there gives
+/// the result.
+fn segment_by_parameter<T: Real>(
     a: &Vector3<T>,
     b: &Vector3<T>,
+    param: impl Fn(&Vector3<T>, &Vector3<T>) -> T,
     point: impl Fn(&Vector3<T>) -> PointQuery<T>,
 ) -> SegmentQuery<T> {
     let d = b - a;
-    let make = |t: T, q: PointQuery<T>| SegmentQuery {
+    let t = if d.norm_squared() <= tiny_sq() {
+        T::zero()
+    } else {
+        clamp01(param(a, &d))
+    };
+    let on_segment = a + d * t;
+    let q = point(&on_segment);
+    SegmentQuery {
         distance: q.distance,
         on_obstacle: q.surface,
-        on_segment: a + d * t,
+        on_segment,
         t,
         normal: q.normal,
-    };
-    let qa = point(a);
-    if d.norm_squared() <= tiny_sq() {
-        return make(T::zero(), qa);
     }
-    let (t, ft, qt) = golden_section(|t| {
-        let q = point(&(a + d * t));
-        (q.distance, q)
-    });
-    let qb = point(b);
-    let mut best = make(t, qt);
-    if qa.distance <= ft && qa.distance <= qb.distance {
-        best = make(T::zero(), qa);
-    } else if qb.distance < ft {
-        best = make(T::one(), qb);
-    }
-    best
 }
 
 // ---------------------------------------------------------------- sphere
@@ -388,6 +369,10 @@ fn ball_point_query<T: Real>(
 // ---------------------------------------------------------------- capsule
 
 impl<T: Real> Capsule<T> {
+    /// A capsule from parts already known to be valid (finite, radius ≥ 0).
+    pub(crate) fn new_unchecked(a: Vector3<T>, b: Vector3<T>, radius: T) -> Self {
+        Self { a, b, radius }
+    }
     /// First endpoint of the axis segment, m.
     pub fn a(&self) -> &Vector3<T> {
         &self.a
@@ -431,6 +416,57 @@ impl<T: Real> Capsule<T> {
             self.fallback_normal()
         };
         let q = ball_point_query(&on_axis, self.radius, &on_segment, &fallback);
+        SegmentQuery {
+            distance: q.distance,
+            on_obstacle: q.surface,
+            on_segment,
+            t,
+            normal: q.normal,
+        }
+    }
+}
+
+// ---------------------------------------------------------------- half-space
+
+impl<T: Real> HalfSpace<T> {
+    /// A half-space from parts known to be valid (unit normal, finite offset).
+    pub(crate) fn new_unchecked(normal: Vector3<T>, offset: T) -> Self {
+        Self { normal, offset }
+    }
+    /// Unit normal, pointing out of the solid.
+    pub fn normal(&self) -> &Vector3<T> {
+        &self.normal
+    }
+    /// Signed distance of the boundary plane from the frame's origin along the
+    /// normal, m (the plane is `normal · x = offset`).
+    pub fn offset(&self) -> T {
+        self.offset
+    }
+    /// Point query (exact): `distance = n·p − offset`, the surface point is the
+    /// foot of the perpendicular, the normal is always `n`.
+    pub fn point_query(&self, p: &Vector3<T>) -> PointQuery<T> {
+        let distance = self.normal.dot(p) - self.offset;
+        PointQuery {
+            distance,
+            surface: p - self.normal * distance,
+            normal: self.normal,
+        }
+    }
+    /// Segment query (exact): the signed distance is linear along the segment,
+    /// so its minimum is at the lower end; a segment parallel to the plane
+    /// reports its midpoint (every point is equally deep).
+    pub fn segment_query(&self, a: &Vector3<T>, b: &Vector3<T>) -> SegmentQuery<T> {
+        let da = self.normal.dot(a);
+        let db = self.normal.dot(b);
+        let t = if da < db {
+            T::zero()
+        } else if db < da {
+            T::one()
+        } else {
+            T::lit(0.5)
+        };
+        let on_segment = a + (b - a) * t;
+        let q = self.point_query(&on_segment);
         SegmentQuery {
             distance: q.distance,
             on_obstacle: q.surface,
@@ -507,9 +543,23 @@ impl<T: Real> Cylinder<T> {
             }
         }
     }
-    /// Segment query by golden section (error bound: module docs).
+    /// Segment query by exact piecewise minimisation (error bound: module docs).
     pub fn segment_query(&self, a: &Vector3<T>, b: &Vector3<T>) -> SegmentQuery<T> {
-        segment_by_search(a, b, |p| self.point_query(p))
+        segment_by_parameter(
+            a,
+            b,
+            |a, d| {
+                segment_cylinder_parameter(
+                    &self.centre,
+                    &self.axis,
+                    self.radius,
+                    self.half_height,
+                    a,
+                    d,
+                )
+            },
+            |p| self.point_query(p),
+        )
     }
 }
 
@@ -585,9 +635,14 @@ impl<T: Real> Cuboid<T> {
             }
         }
     }
-    /// Segment query by golden section (error bound: module docs).
+    /// Segment query by exact piecewise minimisation (error bound: module docs).
     pub fn segment_query(&self, a: &Vector3<T>, b: &Vector3<T>) -> SegmentQuery<T> {
-        segment_by_search(a, b, |p| self.point_query(p))
+        segment_by_parameter(
+            a,
+            b,
+            |a, d| segment_box_parameter(&self.centre, &self.rot, &self.half_extents, a, d),
+            |p| self.point_query(p),
+        )
     }
 }
 
@@ -702,25 +757,79 @@ impl<T: Real> Shape<T> {
         Ok(Shape::Capsule(Capsule { a, b, radius }))
     }
 
+    /// A half-space: the solid `{x : n·x ≤ offset}`, `n = normal / |normal|`
+    /// the outward unit normal (any non-zero length; normalised here) and
+    /// `offset` (m) the signed distance of the boundary plane from the origin
+    /// along `n`. The mounting table at z = 0 is `half_space(+z, 0)`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/inf input; [`Error::OutOfRange`] for a
+    /// zero normal.
+    pub fn half_space(normal: Vector3<T>, offset: T) -> Result<Self, Error> {
+        check_vec(&normal, "half-space normal")?;
+        if !offset.finite() {
+            return Err(Error::NonFinite("half-space offset"));
+        }
+        let n2 = normal.norm_squared();
+        if !n2.finite() {
+            return Err(Error::NonFinite("half-space normal"));
+        }
+        if n2 <= tiny_sq() {
+            return Err(Error::OutOfRange("half-space normal (zero)"));
+        }
+        Ok(Shape::HalfSpace(HalfSpace {
+            normal: normal / n2.sqrt(),
+            offset,
+        }))
+    }
+
+    /// The half-space whose boundary plane passes through `point` (m), solid
+    /// on the side opposite `normal` (any non-zero length).
+    ///
+    /// # Errors
+    /// As [`Shape::half_space`].
+    pub fn half_space_through(point: Vector3<T>, normal: Vector3<T>) -> Result<Self, Error> {
+        check_vec(&point, "half-space point")?;
+        check_vec(&normal, "half-space normal")?;
+        let n2 = normal.norm_squared();
+        if !n2.finite() {
+            return Err(Error::NonFinite("half-space normal"));
+        }
+        if n2 <= tiny_sq() {
+            return Err(Error::OutOfRange("half-space normal (zero)"));
+        }
+        let n = normal / n2.sqrt();
+        Self::half_space(n, n.dot(&point))
+    }
+
+    /// `true` for shapes without a bounding ball (the half-space).
+    pub fn is_unbounded(&self) -> bool {
+        matches!(self, Shape::HalfSpace(_))
+    }
+
     /// The shape's reference centre, m (sphere/cylinder/box centre, capsule
-    /// axis midpoint).
+    /// axis midpoint; for a half-space the point of its plane nearest the
+    /// origin).
     pub fn centre(&self) -> Vector3<T> {
         match self {
             Shape::Sphere(s) => s.centre,
             Shape::Cylinder(c) => c.centre,
             Shape::Cuboid(b) => b.centre,
             Shape::Capsule(c) => (c.a + c.b) * T::lit(0.5),
+            Shape::HalfSpace(h) => h.normal * h.offset,
         }
     }
 
     /// Radius of the smallest ball about [`Shape::centre`] containing the
-    /// shape, m.
+    /// shape, m; `+∞` for a half-space (broad phases must then use the exact,
+    /// cheap signed distance: see [`Shape::is_unbounded`]).
     pub fn bounding_radius(&self) -> T {
         match self {
             Shape::Sphere(s) => s.radius,
             Shape::Cylinder(c) => (c.radius * c.radius + c.half_height * c.half_height).sqrt(),
             Shape::Cuboid(b) => b.half_extents.norm(),
             Shape::Capsule(c) => (c.b - c.a).norm() * T::lit(0.5) + c.radius,
+            Shape::HalfSpace(_) => T::lit(f64::INFINITY),
         }
     }
 
@@ -735,6 +844,7 @@ impl<T: Real> Shape<T> {
                 x.a += delta;
                 x.b += delta;
             }
+            Shape::HalfSpace(x) => x.offset += x.normal.dot(delta),
         }
         s
     }
@@ -747,6 +857,7 @@ impl<T: Real> Shape<T> {
             Shape::Cylinder(c) => c.point_query(p),
             Shape::Cuboid(b) => b.point_query(p),
             Shape::Capsule(c) => c.point_query(p),
+            Shape::HalfSpace(h) => h.point_query(p),
         }
     }
 
@@ -762,6 +873,7 @@ impl<T: Real> Shape<T> {
             Shape::Cylinder(c) => c.segment_query(a, b),
             Shape::Cuboid(x) => x.segment_query(a, b),
             Shape::Capsule(c) => c.segment_query(a, b),
+            Shape::HalfSpace(h) => h.segment_query(a, b),
         }
     }
 
@@ -807,13 +919,14 @@ impl<T: Real> Obstacle<T> {
     pub fn new(shape: Shape<T>, velocity: Vector3<T>) -> Result<Self, Error> {
         check_vec(&velocity, "obstacle velocity")?;
         let bounding_radius = shape.bounding_radius();
-        if !bounding_radius.finite() {
+        if !bounding_radius.finite() && !shape.is_unbounded() {
             return Err(Error::NonFinite("obstacle size"));
         }
         Ok(Self {
             shape,
             velocity,
             bounding_radius,
+            exempt_capsules: 0,
         })
     }
 
@@ -823,7 +936,26 @@ impl<T: Real> Obstacle<T> {
             bounding_radius: shape.bounding_radius(),
             shape,
             velocity: Vector3::zeros(),
+            exempt_capsules: 0,
         }
+    }
+
+    /// The same obstacle with the arm capsules of bit mask `mask` exempt
+    /// from it (bit `k`: capsule `k`; see the type's documentation).
+    pub fn with_exempt_capsules(mut self, mask: u32) -> Self {
+        self.exempt_capsules = mask;
+        self
+    }
+
+    /// Bit mask of the arm capsules exempt from this obstacle.
+    pub fn exempt_capsules(&self) -> u32 {
+        self.exempt_capsules
+    }
+
+    /// `true` when arm capsule `capsule` ignores this obstacle.
+    #[inline]
+    pub fn exempts(&self, capsule: usize) -> bool {
+        capsule < 32 && self.exempt_capsules & (1u32 << capsule) != 0
     }
 
     /// The shape.

@@ -68,32 +68,160 @@ pub(crate) fn axis_z<T: Real>(r: &Matrix3<T>) -> Vector3<T> {
     Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)])
 }
 
+/// The kind of a link twist `α` (modified DH): right angles rotate by
+/// swapping and negating axes, with no arithmetic. Derived once in the model
+/// from the exact sines and cosines of [`twist_sin_cos`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Twist {
+    /// α = 0.
+    Zero,
+    /// α = ±π.
+    Pi,
+    /// α = +π/2.
+    PlusHalfPi,
+    /// α = −π/2.
+    MinusHalfPi,
+    /// Any other angle.
+    General,
+}
+
+impl Twist {
+    /// The kind of a twist with sine `s` and cosine `c`.
+    pub(crate) fn of<T: Real>(s: T, c: T) -> Self {
+        let (z, o) = (T::zero(), T::one());
+        if s == z && c == o {
+            Twist::Zero
+        } else if s == z && c == -o {
+            Twist::Pi
+        } else if c == z && s == o {
+            Twist::PlusHalfPi
+        } else if c == z && s == -o {
+            Twist::MinusHalfPi
+        } else {
+            Twist::General
+        }
+    }
+}
+
+/// `(sin α, cos α)` of a DH twist, exact for the representations of 0, ±π/2
+/// and ±π in `T` (the right angles a DH table means; `sin_cos` of the rounded
+/// π/2 would give a cosine of 6e-17 in f64, −4e-8 in f32).
+pub(crate) fn twist_sin_cos<T: Real>(alpha: T) -> (T, T) {
+    let (z, o) = (T::zero(), T::one());
+    let half_pi = T::frac_pi_2();
+    if alpha == z {
+        (z, o)
+    } else if alpha == half_pi {
+        (o, z)
+    } else if alpha == -half_pi {
+        (-o, z)
+    } else if alpha == T::pi() || alpha == -T::pi() {
+        (z, -o)
+    } else {
+        alpha.sin_cos()
+    }
+}
+
+/// The rotation `R_i = Rx(α_{i−1}) Rz(q_i + θ_i)` of link frame `i` in frame
+/// `i − 1` for the cached joint angle, applied without forming the matrix.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct JointRotation<T: Real> {
+    twist: Twist,
+    sa: T,
+    ca: T,
+    st: T,
+    ct: T,
+}
+
+impl<T: Real> JointRotation<T> {
+    /// `R_i v`: a vector of frame `i` expressed in frame `i − 1`.
+    #[inline(always)]
+    pub(crate) fn in_parent(&self, v: &Vector3<T>) -> Vector3<T> {
+        let [r] = self.in_parent_all([v]);
+        r
+    }
+    /// `R_i v` for several vectors (one dispatch on the twist kind).
+    #[inline(always)]
+    pub(crate) fn in_parent_all<const K: usize>(&self, v: [&Vector3<T>; K]) -> [Vector3<T>; K] {
+        let (st, ct) = (self.st, self.ct);
+        // Rz(θ) v = (cθ v0 − sθ v1, sθ v0 + cθ v1, v2), then Rx(α).
+        let w = v.map(|v| (ct * v[0] - st * v[1], st * v[0] + ct * v[1], v[2]));
+        let (sa, ca) = (self.sa, self.ca);
+        match self.twist {
+            Twist::Zero => w.map(|(w0, w1, w2)| Vector3::new(w0, w1, w2)),
+            Twist::Pi => w.map(|(w0, w1, w2)| Vector3::new(w0, -w1, -w2)),
+            Twist::PlusHalfPi => w.map(|(w0, w1, w2)| Vector3::new(w0, -w2, w1)),
+            Twist::MinusHalfPi => w.map(|(w0, w1, w2)| Vector3::new(w0, w2, -w1)),
+            Twist::General => {
+                w.map(|(w0, w1, w2)| Vector3::new(w0, ca * w1 - sa * w2, sa * w1 + ca * w2))
+            }
+        }
+    }
+    /// `R_iᵀ v`: a vector of frame `i − 1` expressed in frame `i`.
+    #[inline(always)]
+    pub(crate) fn in_child(&self, v: &Vector3<T>) -> Vector3<T> {
+        let [r] = self.in_child_all([v]);
+        r
+    }
+    /// `R_iᵀ v` for several vectors (one dispatch on the twist kind).
+    #[inline(always)]
+    pub(crate) fn in_child_all<const K: usize>(&self, v: [&Vector3<T>; K]) -> [Vector3<T>; K] {
+        let (sa, ca) = (self.sa, self.ca);
+        // Rx(α)ᵀ v, then Rz(θ)ᵀ w = (cθ w0 + sθ w1, cθ w1 − sθ w0, w2).
+        let w = match self.twist {
+            Twist::Zero => v.map(|v| (v[0], v[1], v[2])),
+            Twist::Pi => v.map(|v| (v[0], -v[1], -v[2])),
+            Twist::PlusHalfPi => v.map(|v| (v[0], v[2], -v[1])),
+            Twist::MinusHalfPi => v.map(|v| (v[0], -v[2], v[1])),
+            Twist::General => v.map(|v| (v[0], ca * v[1] + sa * v[2], ca * v[2] - sa * v[1])),
+        };
+        let (st, ct) = (self.st, self.ct);
+        w.map(|(w0, w1, w2)| Vector3::new(ct * w0 + st * w1, ct * w1 - st * w0, w2))
+    }
+    /// `(cos, sin)` of the joint angle `q_i + θ_i`.
+    #[inline(always)]
+    pub(crate) fn joint_cos_sin(&self) -> (T, T) {
+        (self.ct, self.st)
+    }
+    /// The twist's kind, sine and cosine.
+    #[inline(always)]
+    pub(crate) fn twist(&self) -> (Twist, T, T) {
+        (self.twist, self.sa, self.ca)
+    }
+}
+
 /// The scratch workspace of one arm: kinematics cache and dynamics temporaries.
 /// Create one per model with [`ArmData::new`] and reuse it; nothing allocates.
+///
+/// Two levels are cached for the joint angles `q` last given: the sines and
+/// cosines of the joint angles (all that the torque and mass-matrix
+/// recursions need, in link frames), and the link and end-effector poses in
+/// the base frame (forward kinematics, Jacobians, potential energy, capsule
+/// placement). The pose accessors report the last poses computed: a call that
+/// needs only joint-frame quantities ([`crate::rnea`], [`crate::mass_matrix`],
+/// [`crate::forward_dynamics`], …) leaves them as they were.
 #[derive(Debug, Clone)]
 pub struct ArmData<T: Real, const N: usize> {
     /// Joint angles of the cached kinematics, rad.
     pub(crate) q: SVector<T, N>,
+    /// `sin_theta`, `cos_theta` hold the angles `q`.
+    pub(crate) trig_valid: bool,
+    /// `world` and `ee` hold the poses at `q` (implies `trig_valid`).
     pub(crate) valid: bool,
     /// sin/cos of (q_i + theta_offset_i).
     pub(crate) sin_theta: [T; N],
     pub(crate) cos_theta: [T; N],
-    /// Rotation of link frame i in link frame i-1 (frame 0 for i = 0).
-    pub(crate) local_rot: [Matrix3<T>; N],
     /// Pose of link frame i in the base frame.
     pub(crate) world: [Pose<T>; N],
     /// Pose of the end effector in the base frame.
     pub(crate) ee: Pose<T>,
-    // Recursive Newton–Euler temporaries, link frames.
-    pub(crate) omega: [Vector3<T>; N],
-    pub(crate) domega: [Vector3<T>; N],
-    pub(crate) dv: [Vector3<T>; N],
+    // Recursive Newton–Euler temporaries, link frames: force and moment about
+    // the frame origin of each link's own motion.
     pub(crate) force: [Vector3<T>; N],
     pub(crate) moment: [Vector3<T>; N],
-    // Composite-rigid-body temporaries, base frame: joint axis z_i and the
-    // momentum and angular momentum (about joint i's origin) of composite i
-    // for q̇_i = 1.
-    pub(crate) crba_axis: [Vector3<T>; N],
+    // Composite-rigid-body temporaries, link frame i: momentum and angular
+    // momentum (about the frame origin) of composite i (links i..N−1) for
+    // q̇_i = 1.
     pub(crate) crba_momentum: [Vector3<T>; N],
     pub(crate) crba_angular: [Vector3<T>; N],
 }
@@ -110,24 +238,20 @@ impl<T: Real, const N: usize> ArmData<T, N> {
         let z3 = Vector3::zeros();
         Self {
             q: SVector::zeros(),
+            trig_valid: false,
             valid: false,
             sin_theta: [T::zero(); N],
             cos_theta: [T::zero(); N],
-            local_rot: [Matrix3::identity(); N],
             world: [Pose::identity(); N],
             ee: Pose::identity(),
-            omega: [z3; N],
-            domega: [z3; N],
-            dv: [z3; N],
             force: [z3; N],
             moment: [z3; N],
-            crba_axis: [z3; N],
             crba_momentum: [z3; N],
             crba_angular: [z3; N],
         }
     }
 
-    /// Joint angles of the cached kinematics, if any, rad.
+    /// Joint angles of the cached link poses, if any, rad.
     pub fn cached_q(&self) -> Option<&SVector<T, N>> {
         self.valid.then_some(&self.q)
     }
@@ -151,12 +275,52 @@ impl<T: Real, const N: usize> ArmData<T, N> {
     /// Forgets the cached kinematics (the next call recomputes them).
     pub fn invalidate(&mut self) {
         self.valid = false;
+        self.trig_valid = false;
+    }
+
+    /// The rotation of link frame `i` in frame `i − 1` at the cached angles
+    /// (`i < N`).
+    #[inline(always)]
+    pub(crate) fn joint_rotation(&self, model: &ArmModel<T, N>, i: usize) -> JointRotation<T> {
+        JointRotation {
+            twist: model.twist[i],
+            sa: model.sin_alpha[i],
+            ca: model.cos_alpha[i],
+            st: self.sin_theta[i],
+            ct: self.cos_theta[i],
+        }
     }
 }
 
-/// Makes sure `data` holds the kinematics of `q`: recomputes them only when `q`
-/// differs from the cached configuration (bitwise).
+/// Makes sure `data` holds the sines and cosines of the joint angles `q`
+/// (recomputed only when `q` differs bitwise from the cached angles). The
+/// link poses are then those of an earlier call.
 #[inline]
+pub(crate) fn ensure_joint_trig<T: Real, const N: usize>(
+    model: &ArmModel<T, N>,
+    data: &mut ArmData<T, N>,
+    q: &SVector<T, N>,
+) -> Result<(), Error> {
+    if data.trig_valid && data.q == *q {
+        return Ok(());
+    }
+    model.check_state(q, "joint positions q")?;
+    let dh = model.dh();
+    for i in 0..N {
+        let (st, ct) = (q[i] + dh[i].theta_offset).fast_sin_cos();
+        data.sin_theta[i] = st;
+        data.cos_theta[i] = ct;
+    }
+    data.q = *q;
+    data.trig_valid = true;
+    data.valid = false;
+    Ok(())
+}
+
+/// Makes sure `data` holds the kinematics of `q` (joint sines and cosines, link
+/// and end-effector poses): recomputes only what is not cached for `q`.
+#[inline]
+#[allow(clippy::needless_range_loop)] // index loops read like the formulas
 pub(crate) fn ensure_kinematics<T: Real, const N: usize>(
     model: &ArmModel<T, N>,
     data: &mut ArmData<T, N>,
@@ -165,48 +329,50 @@ pub(crate) fn ensure_kinematics<T: Real, const N: usize>(
     if data.valid && data.q == *q {
         return Ok(());
     }
-    model.check_state(q, "joint positions q")?;
+    ensure_joint_trig(model, data, q)?;
     let dh = model.dh();
-    let mut rot_prev = model.base().rot;
-    let mut pos_prev = model.base().pos;
+    let base = model.base();
+    let r = &base.rot;
+    // Columns of the previous frame's rotation (world axes) and its origin.
+    let mut x = Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]);
+    let mut y = Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]);
+    let mut z = Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]);
+    let mut pos = base.pos;
     for i in 0..N {
-        let (st, ct) = (q[i] + dh[i].theta_offset).sin_cos();
-        let (sa, ca) = (model.sin_alpha[i], model.cos_alpha[i]);
-        data.sin_theta[i] = st;
-        data.cos_theta[i] = ct;
-        // Rx(alpha) Rz(theta) = [[ct, -st, 0], [ca st, ca ct, -sa], [sa st, sa ct, ca]].
-        data.local_rot[i] = Matrix3::new(
-            ct,
-            -st,
-            T::zero(),
-            ca * st,
-            ca * ct,
-            -sa,
-            sa * st,
-            sa * ct,
-            ca,
-        );
-        // World axes: u = R·(0, ca, sa), z = R·(0, -sa, ca); x' = ct x + st u, y' = -st x + ct u.
-        let r = &rot_prev;
-        let x = Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]);
-        let y = Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]);
-        let zp = Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]);
-        let u = y * ca + zp * sa;
-        let z = zp * ca - y * sa;
+        let (st, ct) = (data.sin_theta[i], data.cos_theta[i]);
+        // R_i = R_{i−1} Rx(α) Rz(θ): Rx(α) turns (y, z) into u = R·(0, cα, sα)
+        // and z' = R·(0, −sα, cα); Rz(θ) then turns (x, u) into
+        // x' = cθ x + sθ u, y' = cθ u − sθ x. The origin moves by a along
+        // the old x and d along the new z.
+        let (u, zn) = match model.twist[i] {
+            Twist::Zero => (y, z),
+            Twist::Pi => (-y, -z),
+            Twist::PlusHalfPi => (z, -y),
+            Twist::MinusHalfPi => (-z, y),
+            Twist::General => {
+                let (sa, ca) = (model.sin_alpha[i], model.cos_alpha[i]);
+                (y * ca + z * sa, z * ca - y * sa)
+            }
+        };
+        let (a, d) = (dh[i].a, dh[i].d);
+        if a != T::zero() {
+            pos += x * a;
+        }
+        pos += zn * d;
         let xn = x * ct + u * st;
-        let yn = u * ct - x * st;
-        let pos = pos_prev + x * dh[i].a + z * dh[i].d;
-        let rot = Matrix3::from_columns(&[xn, yn, z]);
-        data.world[i] = Pose { rot, pos };
-        rot_prev = rot;
-        pos_prev = pos;
+        y = u * ct - x * st;
+        x = xn;
+        z = zn;
+        data.world[i] = Pose {
+            rot: Matrix3::from_columns(&[x, y, z]),
+            pos,
+        };
     }
     let last = Pose {
-        rot: rot_prev,
-        pos: pos_prev,
+        rot: Matrix3::from_columns(&[x, y, z]),
+        pos,
     };
     data.ee = last.compose(model.tool());
-    data.q = *q;
     data.valid = true;
     Ok(())
 }
@@ -299,6 +465,29 @@ pub fn point_jacobian_world<T: Real, const N: usize>(
     for i in 0..=link {
         let z = axis_z(&data.world[i].rot);
         j.set_column(i, &z.cross(&(p_world - data.world[i].pos)));
+    }
+    Ok(j)
+}
+
+/// The spatial Jacobian of every joint (6×N, base frame, Pinocchio's
+/// `computeJointJacobians` in its `WORLD` convention): column `i` is the twist
+/// `[p_i × z_i; z_i]` of a unit rate of joint `i` (linear part: the velocity of
+/// the body point at the base origin, m/s; angular part: rad/s). The position
+/// Jacobian of a point `x` (base frame, m) fixed on link `k` is, for `i ≤ k`,
+/// `J_v[:, i] = J[0..3, i] + J[3..6, i] × x` (zero for `i > k`), so this one
+/// matrix answers every point of every link.
+pub fn joint_jacobians<T: Real, const N: usize>(
+    model: &ArmModel<T, N>,
+    data: &mut ArmData<T, N>,
+    q: &SVector<T, N>,
+) -> Result<SMatrix<T, 6, N>, Error> {
+    ensure_kinematics(model, data, q)?;
+    let mut j = SMatrix::<T, 6, N>::zeros();
+    for i in 0..N {
+        let z = axis_z(&data.world[i].rot);
+        let v = data.world[i].pos.cross(&z);
+        j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+        j.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
     }
     Ok(j)
 }

@@ -44,16 +44,29 @@ pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
 pub mod model;
+pub mod motion_guard;
+pub mod payload;
 pub mod planner;
 pub mod plant;
+pub mod rk43;
+pub mod rosenbrock;
 pub mod scalar;
 pub mod scene;
+mod segment_distance;
+pub mod self_collision;
 pub mod tracking;
 pub mod trajectory;
+pub mod trig;
 pub mod urdf;
 
 pub use dynamics::*;
 pub use error::Error;
 pub use kinematics::{ArmData, Pose};
 pub use model::{ArmModel, JointDh, JointLimits, LinkInertia};
+pub use payload::Payload;
 pub use scalar::Real;
+
+/// The README's example, compiled and run as a doctest (`cargo test --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctest;

@@ -6,7 +6,8 @@
 //! (the paper, Section II). The end effector is `T_base · T_1 ⋯ T_N · T_tool`.
 
 use crate::error::Error;
-use crate::kinematics::Pose;
+use crate::kinematics::{twist_sin_cos, Pose, Twist};
+use crate::payload::{parallel_axis, Payload};
 use crate::scalar::Real;
 use nalgebra::{Matrix3, Vector3};
 
@@ -60,6 +61,8 @@ pub struct ArmModel<T: Real, const N: usize> {
     // Derived, precomputed once (never converted in hot loops).
     pub(crate) sin_alpha: [T; N],
     pub(crate) cos_alpha: [T; N],
+    /// Kind of each twist α (right angles take exact shortcuts).
+    pub(crate) twist: [Twist; N],
     /// Origin of DH frame i in frame i-1 (independent of q in modified DH), m.
     pub(crate) origin_in_parent: [Vector3<T>; N],
     /// First moment of mass m·c in frame i, kg·m.
@@ -195,21 +198,22 @@ impl<T: Real, const N: usize> ArmModel<T, N> {
     ) -> Self {
         let mut sin_alpha = [T::zero(); N];
         let mut cos_alpha = [T::zero(); N];
+        let mut twist = [Twist::General; N];
         let mut origin_in_parent = [Vector3::zeros(); N];
         let mut first_moment = [Vector3::zeros(); N];
         let mut inertia_origin = [Matrix3::zeros(); N];
         for i in 0..N {
-            let (s, c) = dh[i].alpha.sin_cos();
+            let (s, c) = twist_sin_cos(dh[i].alpha);
             sin_alpha[i] = s;
             cos_alpha[i] = c;
+            twist[i] = Twist::of(s, c);
             // Rx(alpha) Dx(a) Rz(theta) Dz(d) moves the origin to Rx(alpha)·(a, 0, d).
             origin_in_parent[i] = Vector3::new(dh[i].a, -s * dh[i].d, c * dh[i].d);
             let m = links[i].mass;
             let com = links[i].com;
             first_moment[i] = com * m;
             // Parallel-axis theorem: I_o = I_c + m (|c|² I − c cᵀ).
-            inertia_origin[i] = links[i].inertia_com
-                + (Matrix3::identity() * com.dot(&com) - com * com.transpose()) * m;
+            inertia_origin[i] = links[i].inertia_com + parallel_axis(m, &com);
         }
         let gravity_frame0 = base.rot.transpose() * gravity;
         Self {
@@ -221,6 +225,7 @@ impl<T: Real, const N: usize> ArmModel<T, N> {
             gravity,
             sin_alpha,
             cos_alpha,
+            twist,
             origin_in_parent,
             first_moment,
             inertia_origin,
@@ -290,39 +295,46 @@ impl<T: Real, const N: usize> ArmModel<T, N> {
         )
     }
 
-    /// A copy of the model carrying a point-mass payload of `mass` kg at
-    /// `com_tool` (m, in the end-effector frame), rigidly attached to the last
-    /// link. Used to simulate model mismatch.
-    pub fn with_payload(&self, mass: T, com_tool: Vector3<T>) -> Result<Self, Error> {
-        check_finite(mass, "payload mass")?;
-        check_vec(&com_tool, "payload centre of mass")?;
-        if mass < T::zero() {
-            return Err(Error::NegativeMass(N));
-        }
+    /// A copy of the model carrying `payload` (mass, centre of mass and
+    /// inertia in the end-effector frame) rigidly attached to the last link:
+    /// the last link's inertial parameters become those of the combined body
+    /// (mass `m₀ + m`, centre of mass the mass-weighted mean, inertia about
+    /// the new centre by the parallel-axis theorem), the payload's frame
+    /// placed by the tool transform. A model of zero joints cannot carry one.
+    ///
+    /// # Errors
+    /// As [`Payload::validate`]; [`Error::OutOfRange`] for a non-empty payload
+    /// on a model of zero joints.
+    pub fn with_payload(&self, payload: &Payload<T>) -> Result<Self, Error> {
+        payload.validate()?;
         let mut links = self.links;
-        if N == 0 || mass == T::zero() {
-            return Self::new(
-                self.dh,
-                links,
-                self.limits,
-                self.base,
-                self.tool,
-                self.gravity,
-            );
+        if !payload.is_none() {
+            let Some(last) = links.last_mut() else {
+                return Err(Error::OutOfRange("payload on a model without links"));
+            };
+            // The payload in DH frame N (the tool pose places the end effector there).
+            let p = payload.transformed(&self.tool.rot, &self.tool.pos);
+            let m0 = last.mass;
+            let mt = m0 + p.mass;
+            // A massless payload with inertia is refused by validate(), so mt > 0
+            // unless both are massless (then nothing moves the centre).
+            let c = if mt > T::zero() {
+                (last.com * m0 + p.com * p.mass) / mt
+            } else {
+                last.com
+            };
+            // Both bodies' inertia about the combined centre of mass.
+            let inertia = last.inertia_com
+                + p.inertia
+                + parallel_axis(m0, &(last.com - c))
+                + parallel_axis(p.mass, &(p.com - c));
+            *last = LinkInertia {
+                mass: mt,
+                com: c,
+                // Exactly symmetric (the sum of symmetric terms rounds unevenly).
+                inertia_com: (inertia + inertia.transpose()) * T::lit(0.5),
+            };
         }
-        let last = &mut links[N - 1];
-        let p = self.tool.rot * com_tool + self.tool.pos; // payload in DH frame N
-        let m0 = last.mass;
-        let mt = m0 + mass;
-        let c = (last.com * m0 + p * mass) / mt;
-        // Both bodies' inertia about the new combined centre of mass.
-        let shift = |m: T, r: Vector3<T>| (Matrix3::identity() * r.dot(&r) - r * r.transpose()) * m;
-        let inertia = last.inertia_com + shift(m0, last.com - c) + shift(mass, p - c);
-        *last = LinkInertia {
-            mass: mt,
-            com: c,
-            inertia_com: inertia,
-        };
         Self::new(
             self.dh,
             links,

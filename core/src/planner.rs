@@ -40,51 +40,39 @@
 //! local-minimum escape (a temporary sub-goal in a random joint direction when
 //! the arm stalls away from the goal).
 //!
+//! The scheme above is [`IntegrationScheme::SecondOrder`]; the first-order
+//! (kinematic) reading, in which the field commands the joint velocity or a
+//! normalised joint step, is [`IntegrationScheme::FirstOrder`]
+//! ([`first_order`]). Both share the field, the limits, the guard, the stall
+//! test and escape, and the outcomes.
+//!
 //! Two ways to use it, sharing one implementation: [`Planner::step`] advances
 //! one tick (streaming, for a reactive loop), [`plan`] runs to an outcome and
 //! returns the waypoints.
 
+use crate::collision::{ArmCapsules, CollisionData, Contact};
 use crate::error::Error;
 use crate::field::FieldParams;
 use crate::geometry::Obstacle;
 use crate::kinematics::{ensure_kinematics, point_jacobian_world, ArmData};
 use crate::model::ArmModel;
+use crate::motion_guard::{advance, nearest_contact, NearestContact, SweepBounds};
 use crate::scalar::Real;
+use crate::self_collision::capsule_pair_clearance;
 use nalgebra::{SMatrix, SVector, Vector3};
+
+mod escape;
+pub use escape::{SampledEscape, CERTIFY_CALLS, ESCAPE_TREE_CAPACITY};
+pub mod first_order;
+pub use first_order::{
+    AttractionPoint, FirstOrder, FirstOrderCommand, IntegrationScheme, VelocityDifference,
+};
 
 /// Relative improvement of the goal distance that counts as progress (2 %).
 pub const STALL_RELATIVE_PROGRESS: f64 = 0.02;
 
 /// Largest number of obstacles a planner scene holds.
 pub const MAX_OBSTACLES: usize = 16;
-
-/// A capsule of the arm placed in the base frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PlacedCapsule<T: Real> {
-    /// Link it is fixed to (`None`: the fixed base).
-    pub link: Option<usize>,
-    /// First axis endpoint, base frame, m.
-    pub a: Vector3<T>,
-    /// Second axis endpoint, base frame, m.
-    pub b: Vector3<T>,
-    /// Radius, m.
-    pub radius: T,
-}
-
-/// The arm as a set of capsules, as the planner needs it: for the kinematics
-/// cached in an [`ArmData`], each capsule's world segment, radius and the link
-/// it is fixed to (`None` for the fixed base).
-pub trait ArmShape<T: Real, const N: usize> {
-    /// Number of capsules.
-    fn capsule_count(&self) -> usize;
-    /// Capsule `k` placed in the base frame; `None` for `k ≥ capsule_count()`.
-    fn world_capsule(
-        &self,
-        model: &ArmModel<T, N>,
-        data: &ArmData<T, N>,
-        k: usize,
-    ) -> Option<PlacedCapsule<T>>;
-}
 
 /// How the E-APF velocity terms enter the virtual dynamics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -147,6 +135,24 @@ pub struct Escape<T> {
     pub max_escapes: u32,
     /// Seed of the deterministic random directions.
     pub seed: u64,
+    /// The sampled escape (a sub-goal on a path found by a bounded
+    /// RRT-Connect, followed along certified segments) instead of the
+    /// random walk; see [`SampledEscape`].
+    pub sampling: SampledEscape<T>,
+}
+
+/// Self-collision avoidance: the same FIRAS field as for obstacles
+/// (`k_r (1/r − 1/ρ)/r²`, the field's `k_r`, floors and caps, the goal factor
+/// and the E-APF velocity terms) between the two closest points of every
+/// checked capsule pair ([`ArmCapsules::self_pairs`]), acting on both links
+/// through both points' Jacobians, with its own influence distance `ρ_s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelfCollisionField<T> {
+    /// Switch (the guard and the start/goal checks apply either way).
+    pub enabled: bool,
+    /// Influence distance `ρ_s`, m: pairs farther apart exert nothing
+    /// (project default 0.1 m; docs/e-apf.md).
+    pub influence: T,
 }
 
 /// Everything the planner needs besides the model, the arm geometry and the
@@ -157,10 +163,14 @@ pub struct PlannerConfig<T: Real, const N: usize> {
     pub field: FieldParams<T>,
     /// Sign convention of the velocity terms.
     pub velocity_sign: VelocityTermSign,
+    /// Second-order virtual dynamics (default) or the first-order scheme.
+    pub scheme: IntegrationScheme<T>,
     /// Ge & Cui goal-distance factor.
     pub goal_factor: GoalFactor<T>,
     /// Local-minimum escape.
     pub escape: Escape<T>,
+    /// Self-collision avoidance.
+    pub self_collision: SelfCollisionField<T>,
     /// Virtual joint-space inertia `m_v` (default 1).
     pub virtual_mass: T,
     /// Damping ratio ζ of the free-space approach (default 1).
@@ -175,7 +185,11 @@ pub struct PlannerConfig<T: Real, const N: usize> {
     pub ee_tolerance: T,
     /// … and `‖q̇‖∞` is below this, rad/s (default 0.05 rad/s).
     pub settle_speed: T,
-    /// A clearance below this is a collision, m (default 0).
+    /// Margin the arm keeps from every obstacle, the table and itself, m
+    /// (default 0: capsules may touch, the links are then still ≥ 5 mm apart).
+    /// A start or goal closer than this is refused; a step that would come
+    /// closer is cut short at the margin and reported as
+    /// [`StepStatus::Collision`].
     pub collision_margin: T,
     /// Step budget of [`plan`] (default 20000).
     pub max_steps: u32,
@@ -188,6 +202,7 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
         Self {
             field,
             velocity_sign: VelocityTermSign::Inertia,
+            scheme: IntegrationScheme::SecondOrder,
             goal_factor: GoalFactor {
                 enabled: true,
                 exponent: T::lit(2.0),
@@ -204,6 +219,15 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
                 walk_steps: 150,
                 max_escapes: 12,
                 seed: 0x5EED_0E4A_9F00_0001,
+                // Off in the base; on in the project default (`eapf`).
+                sampling: SampledEscape {
+                    enabled: false,
+                    ..SampledEscape::project_default()
+                },
+            },
+            self_collision: SelfCollisionField {
+                enabled: true,
+                influence: T::lit(0.1),
             },
             virtual_mass: T::one(),
             damping_ratio: T::one(),
@@ -219,9 +243,12 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
 
     /// The project's default E-APF: the paper's k_a 5, ρ_o 0.4 m, γ 0.8 with
     /// the rebalanced k_r ([`crate::field::PROJECT_K_R`]), the goal-distance
-    /// factor and the escape on.
+    /// factor and the escape on, sampled ([`SampledEscape`]; the other presets
+    /// keep the random walk when their escape is switched on).
     pub fn eapf(model: &ArmModel<T, N>) -> Self {
-        Self::base(model, FieldParams::eapf()).with_paper_velocity_sign()
+        let mut c = Self::base(model, FieldParams::eapf()).with_paper_velocity_sign();
+        c.escape.sampling.enabled = true;
+        c
     }
 
     /// The paper's printed sign for the velocity terms with the virtual mass
@@ -263,9 +290,52 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
         c
     }
 
+    /// First-order classic APF (γ = 0): a normalised joint step of
+    /// [`first_order::FIRST_ORDER_STEP`] rad per tick along the force
+    /// ([`FirstOrder::normalised_step`]), joint attraction, the goal factor
+    /// on, no escape, k_r = [`first_order::FIRST_ORDER_K_R`].
+    pub fn first_order_step_apf(model: &ArmModel<T, N>) -> Self {
+        let mut c = Self::base(model, FieldParams::apf());
+        c.field.k_r = T::lit(first_order::FIRST_ORDER_K_R);
+        c.scheme = IntegrationScheme::FirstOrder(FirstOrder::normalised_step());
+        c.escape.enabled = false;
+        c
+    }
+
+    /// [`PlannerConfig::first_order_step_apf`] with γ = 0.8 (paper Table I)
+    /// and the attractive velocity term differenced per tick with the
+    /// consistent sign, the repulsive velocity term off: a heavy-ball
+    /// momentum on the step direction. The reading that reproduces the
+    /// paper's claims best (`docs/e-apf.md` §4).
+    pub fn first_order_step_eapf(model: &ArmModel<T, N>) -> Self {
+        let mut c = Self::first_order_step_apf(model);
+        c.field.gamma = T::lit(0.8); // paper Table I, velocity scaling factor
+        c.velocity_sign = VelocityTermSign::Inertia;
+        c
+    }
+
+    /// First-order classic APF as a velocity command `q̇ = τ / m_v` (m_v = 1),
+    /// joint attraction, the project's gains, goal factor and escape on.
+    pub fn first_order_velocity_apf(model: &ArmModel<T, N>) -> Self {
+        let mut c = Self::base(model, FieldParams::apf());
+        c.scheme = IntegrationScheme::FirstOrder(FirstOrder::velocity_command());
+        c
+    }
+
+    /// [`PlannerConfig::first_order_velocity_apf`] with γ = 0.8 and both
+    /// velocity terms per tick, consistent sign.
+    pub fn first_order_velocity_eapf(model: &ArmModel<T, N>) -> Self {
+        let mut c = Self::base(model, FieldParams::eapf());
+        c.scheme = IntegrationScheme::FirstOrder(FirstOrder::velocity_command());
+        c
+    }
+
     /// Checks every parameter.
     pub fn validate(&self) -> Result<(), Error> {
         self.field.validate()?;
+        if let IntegrationScheme::FirstOrder(fo) = &self.scheme {
+            fo.validate()?;
+        }
         let s = [
             self.virtual_mass,
             self.damping_ratio,
@@ -280,6 +350,7 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
             self.escape.stall_progress,
             self.escape.walk_distance,
             self.escape.walk_growth,
+            self.self_collision.influence,
         ];
         if !s.iter().all(|x| x.finite()) || !self.velocity_limit.iter().all(|x| x.finite()) {
             return Err(Error::NonFinite("planner configuration"));
@@ -288,6 +359,14 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
         {
             return Err(Error::OutOfRange(
                 "virtual_mass > 0, dt > 0, damping_ratio >= 0",
+            ));
+        }
+        if self.collision_margin < T::zero() {
+            return Err(Error::OutOfRange("collision_margin must be >= 0"));
+        }
+        if self.self_collision.enabled && self.self_collision.influence <= self.field.min_distance {
+            return Err(Error::OutOfRange(
+                "self-collision influence must exceed the field's min_distance",
             ));
         }
         if self.velocity_limit.iter().any(|v| *v <= T::zero()) {
@@ -315,6 +394,9 @@ impl<T: Real, const N: usize> PlannerConfig<T, N> {
                 || self.escape.walk_steps == 0)
         {
             return Err(Error::OutOfRange("escape parameters must be > 0"));
+        }
+        if self.escape.enabled {
+            self.escape.sampling.validate()?;
         }
         if self.velocity_sign == VelocityTermSign::PaperLiteral
             && self.virtual_mass <= self.field.attractive_inertia() * T::lit(1.1)
@@ -345,8 +427,11 @@ pub enum StepStatus {
     Reached,
     /// Stalled in a local minimum and no escape left (or escape disabled).
     Stalled,
-    /// The arm's clearance fell below the collision margin at the state the
-    /// step started from.
+    /// Blocked at the collision margin: the step was cut short where a pair
+    /// (capsule–obstacle or a self-collision pair) reached the margin, so the
+    /// arm is never inside it; or the step started inside the margin (an
+    /// obstacle moved in) and could only move away. [`PlannerOutput::contact`]
+    /// names the pair.
     Collision,
 }
 
@@ -366,7 +451,52 @@ pub struct PlannerOutput<T: Real, const N: usize> {
     pub min_clearance: T,
     /// Index of the closest obstacle (`usize::MAX` without obstacles).
     pub closest_obstacle: usize,
+    /// Minimum clearance over the self-collision pairs at the state the step
+    /// started from, m (`+inf` without pairs).
+    pub min_self_clearance: T,
+    /// Fraction of the integrated step actually taken (1 unless the guard
+    /// cut it short).
+    pub step_fraction: T,
+    /// With [`StepStatus::Collision`]: the pair at the margin and its
+    /// clearance at the returned `q`.
+    pub contact: Option<NearestContact<T>>,
     /// Joint-space distance to the goal `‖q − q_g‖` (rad) or Cartesian distance (m).
+    pub goal_distance: T,
+}
+
+/// The field at one configuration: what every integration scheme of the
+/// virtual dynamics uses (see [`Planner::evaluate_field`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FieldEvaluation<T: Real, const N: usize> {
+    /// Generalized force of the attraction and all repulsions (obstacles,
+    /// self-collision pairs, the goal factor's gradient), N·m; no damping.
+    pub tau: SVector<T, N>,
+    /// Base inertia of the virtual dynamics (`m_b 1`, or `m_v 1` for a
+    /// Cartesian goal), kg·m².
+    pub base_inertia: SMatrix<T, N, N>,
+    /// Σ c J ûûᵀ Jᵀ of the E-APF velocity terms (attractive for a Cartesian
+    /// goal, repulsive for obstacles and self pairs), to be added or
+    /// subtracted by the sign convention, kg·m².
+    pub velocity_inertia: SMatrix<T, N, N>,
+    /// The attractive velocity term's coefficient of a joint attraction,
+    /// `γ k_a` (its matrix is this times 1), kg·m²; 0 for a Cartesian one.
+    pub attractive_velocity_scalar: T,
+    /// The attractive velocity term's matrix of a Cartesian attraction,
+    /// `γ k_a J_vᵀ J_v` (zero for a joint attraction), kg·m².
+    pub attractive_velocity_inertia: SMatrix<T, N, N>,
+    /// The repulsive velocity terms alone, `Σ c_o J_pᵀ û ûᵀ J_p` over obstacle
+    /// and self pairs, kg·m².
+    pub repulsive_velocity_inertia: SMatrix<T, N, N>,
+    /// Minimum capsule–obstacle clearance (exact below ρ_o, a lower bound
+    /// beyond), m.
+    pub min_clearance: T,
+    /// Index of the obstacle of `min_clearance` (`usize::MAX` if none).
+    pub closest_obstacle: usize,
+    /// Minimum self-collision pair clearance (exact), m.
+    pub min_self_clearance: T,
+    /// The nearest pair (capsule–obstacle or self).
+    pub nearest: NearestContact<T>,
+    /// Goal distance ρ_g (rad, or m for a Cartesian goal).
     pub goal_distance: T,
 }
 
@@ -425,6 +555,9 @@ pub struct PlannerSnapshot<T: Real, const N: usize> {
 pub struct Planner<T: Real, const N: usize> {
     config: PlannerConfig<T, N>,
     goal: Goal<T, N>,
+    /// What the field attracts: the goal, or the end-effector position of a
+    /// joint goal under a first-order end-effector attraction.
+    field_goal: Goal<T, N>,
     q: SVector<T, N>,
     qd: SVector<T, N>,
     time: T,
@@ -466,9 +599,20 @@ impl<T: Real, const N: usize> Planner<T, N> {
                 }
             }
         }
+        let mut data = ArmData::new();
+        let field_goal = match (&config.scheme, &goal) {
+            (IntegrationScheme::FirstOrder(fo), Goal::Joint(g))
+                if fo.attraction == AttractionPoint::EndEffector =>
+            {
+                let (x, _) = ee_position_jacobian(model, &mut data, g)?;
+                Goal::Cartesian(x)
+            }
+            _ => goal,
+        };
         Ok(Self {
             config,
             goal,
+            field_goal,
             q: q0,
             qd: SVector::zeros(),
             time: T::zero(),
@@ -480,7 +624,7 @@ impl<T: Real, const N: usize> Planner<T, N> {
             sub_goal: q0,
             rng: Rng(config.escape.seed | 1),
             reached: false,
-            data: ArmData::new(),
+            data,
         })
     }
 
@@ -491,6 +635,12 @@ impl<T: Real, const N: usize> Planner<T, N> {
     /// The goal.
     pub fn goal(&self) -> &Goal<T, N> {
         &self.goal
+    }
+    /// What the field attracts and the goal test measures: the goal, or
+    /// `Goal::Cartesian(FK(q_g))` for a joint goal under a first-order
+    /// end-effector attraction ([`AttractionPoint::EndEffector`]).
+    pub fn field_goal(&self) -> &Goal<T, N> {
+        &self.field_goal
     }
     /// Current virtual joint positions, rad.
     pub fn q(&self) -> &SVector<T, N> {
@@ -600,7 +750,7 @@ impl<T: Real, const N: usize> Planner<T, N> {
                 SVector::zeros()
             }
         };
-        match self.goal {
+        match self.field_goal {
             Goal::Joint(g) => {
                 let e = q - g;
                 let n = e.norm();
@@ -615,26 +765,71 @@ impl<T: Real, const N: usize> Planner<T, N> {
         }
     }
 
-    /// Advances the virtual dynamics by one step of `config.dt` against the
-    /// obstacles `obstacles` (at their current positions, with their
-    /// velocities) and returns the next reference state.
+    /// Refuses a start or goal closer than the collision margin to an
+    /// obstacle, the table or the arm itself: the start `q` and a joint goal
+    /// are checked with every capsule–obstacle pair (exemptions apply) and
+    /// every self-collision pair; a Cartesian goal point against every
+    /// obstacle. Obstacles are taken where they are now. [`Planner::step`]
+    /// calls it before the first step.
     ///
     /// # Errors
-    /// More obstacles than [`MAX_OBSTACLES`], a numerical failure (the state is
-    /// then unchanged).
-    pub fn step<A: ArmShape<T, N>>(
+    /// [`Error::StartInCollision`] / [`Error::GoalInCollision`] naming the
+    /// pair; the geometry errors of the pair queries.
+    pub fn check_endpoints<const C: usize>(
         &mut self,
         model: &ArmModel<T, N>,
-        arm: &A,
+        arm: &ArmCapsules<T, C>,
         obstacles: &[Obstacle<T>],
-    ) -> Result<PlannerOutput<T, N>, Error> {
-        if obstacles.len() > MAX_OBSTACLES {
-            return Err(Error::CapacityExceeded("planner obstacles"));
+    ) -> Result<(), Error> {
+        let margin = self.config.collision_margin;
+        let mut cdata = CollisionData::<T, C>::new();
+        let q = self.q;
+        cdata.update(arm, model, &mut self.data, &q)?;
+        let start = nearest_contact(arm, &cdata, obstacles)?;
+        if let (true, Some(c)) = (start.clearance < margin, start.contact) {
+            return Err(Error::StartInCollision(c));
         }
+        match self.goal {
+            Goal::Joint(g) => {
+                cdata.update(arm, model, &mut self.data, &g)?;
+                let goal = nearest_contact(arm, &cdata, obstacles)?;
+                if let (true, Some(c)) = (goal.clearance < margin, goal.contact) {
+                    return Err(Error::GoalInCollision(c));
+                }
+            }
+            Goal::Cartesian(x) => {
+                for (oi, o) in obstacles.iter().enumerate() {
+                    if o.point_query(&x)?.distance < margin {
+                        return Err(Error::GoalInCollision(Contact::Point { obstacle: oi }));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The field at `(q, q̇)`: attraction (to the goal, or to the escape
+    /// sub-goal while walking), the repulsion of every capsule–obstacle pair
+    /// inside ρ_o and of every self-collision pair inside ρ_s (FIRAS, the
+    /// goal factor and its gradient), and the E-APF velocity-term inertia.
+    /// The shared evaluation every integration scheme uses; the arm's capsules
+    /// are placed in `cdata` for `q` on return.
+    ///
+    /// # Errors
+    /// Geometry or kinematics failures.
+    pub fn evaluate_field<const C: usize>(
+        &mut self,
+        model: &ArmModel<T, N>,
+        arm: &ArmCapsules<T, C>,
+        cdata: &mut CollisionData<T, C>,
+        obstacles: &[Obstacle<T>],
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> Result<FieldEvaluation<T, N>, Error> {
         let cfg = self.config;
         let f = &cfg.field;
-        let q = self.q;
-        let qd = self.qd;
+        let q = *q;
+        let qd = *qd;
         ensure_kinematics(model, &mut self.data, &q)?;
 
         // Goal distance and the Ge & Cui factor.
@@ -670,7 +865,9 @@ impl<T: Real, const N: usize> Planner<T, N> {
         let mut velocity_inertia = SMatrix::<T, N, N>::zeros();
         let mut tau = SVector::<T, N>::zeros();
         let walking = self.walk_left > 0;
-        match (&self.goal, walking) {
+        let mut attractive_scalar = f.attractive_inertia();
+        let mut attractive_matrix = SMatrix::<T, N, N>::zeros();
+        match (&self.field_goal, walking) {
             (_, true) => tau -= (q - self.sub_goal) * f.k_a,
             (Goal::Joint(g), false) => tau -= (q - g) * f.k_a,
             (Goal::Cartesian(x), false) => {
@@ -680,126 +877,300 @@ impl<T: Real, const N: usize> Planner<T, N> {
                 // J_vᵀ c_a J_v, instead of on the joints; it joins the
                 // velocity-term inertia (added, or subtracted with the safeguard).
                 inertia = SMatrix::<T, N, N>::identity() * cfg.virtual_mass;
-                velocity_inertia += jv.transpose() * jv * f.attractive_inertia();
+                attractive_matrix = jv.transpose() * jv * f.attractive_inertia();
+                velocity_inertia += attractive_matrix;
+                attractive_scalar = T::zero();
             }
         }
+
+        // One repulsive pair: FIRAS force `mag` along `normal` at the point(s)
+        // mapped by `j` (the relative Jacobian for a self pair), the goal
+        // factor's gradient and the E-APF inertia along the relative velocity.
+        let mut repulsive_inertia = SMatrix::<T, N, N>::zeros();
+        let repel = |tau: &mut SVector<T, N>,
+                     vi: &mut SMatrix<T, N, N>,
+                     vr: &mut SMatrix<T, N, N>,
+                     fp: &FieldParams<T>,
+                     j: &SMatrix<T, 3, N>,
+                     normal: &Vector3<T>,
+                     clearance: T,
+                     v_other: &Vector3<T>| {
+            let mag = fp.repulsive_force(clearance) * factor;
+            *tau += j.transpose() * (normal * mag);
+            if cfg.goal_factor.enabled {
+                // −∇(U_r f(ρ_g)) also pulls towards the goal: −U_r f'(ρ_g) ∇ρ_g.
+                *tau -= grad_rho_g * (fp.repulsive_potential(clearance) * dfactor);
+            }
+            if fp.gamma > T::zero() {
+                let v_rel = j * qd - v_other;
+                let v = v_rel.norm();
+                let u = if v > T::lit(1e-9) { v_rel / v } else { *normal };
+                let c = fp.repulsive_inertia(clearance, v);
+                if c > T::zero() {
+                    let ju = j.transpose() * u;
+                    let m = ju * ju.transpose() * c;
+                    *vi += m;
+                    *vr += m;
+                }
+            }
+        };
 
         // Repulsion and the velocity-term inertia at every capsule/obstacle pair.
         let mut min_clearance = T::lit(f64::INFINITY);
         let mut closest = usize::MAX;
-        for k in 0..arm.capsule_count() {
-            let Some(PlacedCapsule { link, a, b, radius }) =
-                arm.world_capsule(model, &self.data, k)
-            else {
-                continue;
-            };
+        let mut nearest = NearestContact {
+            clearance: T::lit(f64::INFINITY),
+            contact: None,
+        };
+        let world = cdata.update(arm, model, &mut self.data, &q)?;
+        for (k, w) in world.iter().enumerate() {
             for (oi, o) in obstacles.iter().enumerate() {
-                // Cheap lower bound first: distance from the segment to the
-                // obstacle's bounding ball. Pairs certainly beyond ρ_o exert
-                // nothing; their clearance is then reported as that bound.
-                let bound = point_segment_distance(&o.shape().centre(), &a, &b)
-                    - o.bounding_radius()
-                    - radius;
-                if bound >= f.rho_o {
-                    if bound < min_clearance {
-                        min_clearance = bound;
-                        closest = oi;
-                    }
+                if o.exempts(k) {
                     continue;
                 }
-                let sq = o.segment_query(&a, &b)?;
-                let clearance = sq.distance - radius;
+                // Cheap lower bound first: distance from the segment to the
+                // obstacle's bounding ball (−∞ for a half-space). Pairs
+                // certainly beyond ρ_o exert nothing; their clearance is then
+                // reported as that bound.
+                let bound = point_segment_distance(&o.shape().centre(), &w.a, &w.b)
+                    - o.bounding_radius()
+                    - w.radius;
+                let (clearance, sq) = if bound >= f.rho_o {
+                    (bound, None)
+                } else {
+                    let sq = o.segment_query(&w.a, &w.b)?;
+                    (sq.distance - w.radius, Some(sq))
+                };
                 if clearance < min_clearance {
                     min_clearance = clearance;
                     closest = oi;
                 }
+                if clearance < nearest.clearance {
+                    nearest = NearestContact {
+                        clearance,
+                        contact: Some(Contact::Obstacle {
+                            capsule: k,
+                            obstacle: oi,
+                        }),
+                    };
+                }
+                let Some(sq) = sq else { continue };
                 if !crate::field::below(clearance, f.rho_o) {
                     continue;
                 }
-                let Some(link) = link else {
+                let Some(link) = w.attachment.link() else {
                     continue; // the fixed base cannot move: no joint torque
                 };
                 let j = point_jacobian_world(model, &mut self.data, &q, link, &sq.on_segment)?;
-                let mag = f.repulsive_force(clearance) * factor;
-                tau += j.transpose() * (sq.normal * mag);
-                if cfg.goal_factor.enabled {
-                    // −∇(U_r f(ρ_g)) also pulls towards the goal: −U_r f'(ρ_g) ∇ρ_g.
-                    tau -= grad_rho_g * (f.repulsive_potential(clearance) * dfactor);
-                }
-                if f.gamma > T::zero() {
-                    let v_rel = j * qd - o.velocity();
-                    let v = v_rel.norm();
-                    let u = if v > T::lit(1e-9) {
-                        v_rel / v
-                    } else {
-                        sq.normal
-                    };
-                    let c = f.repulsive_inertia(clearance, v);
-                    if c > T::zero() {
-                        let ju = j.transpose() * u;
-                        velocity_inertia += ju * ju.transpose() * c;
-                    }
-                }
-            }
-        }
-        match cfg.velocity_sign {
-            VelocityTermSign::Inertia => inertia += velocity_inertia,
-            VelocityTermSign::PaperLiteral => {
-                // Keep A positive definite: λ_max(S) ≤ trace(S) for S ⪰ 0, so
-                // scaling S to trace ≤ 0.9 m_b leaves A ⪰ 0.1 m_b.
-                let tr = velocity_inertia.trace();
-                let limit = T::lit(0.9) * inertia[(0, 0)];
-                let s = if tr > limit { limit / tr } else { T::one() };
-                inertia -= velocity_inertia * s;
+                repel(
+                    &mut tau,
+                    &mut velocity_inertia,
+                    &mut repulsive_inertia,
+                    f,
+                    &j,
+                    &sq.normal,
+                    clearance,
+                    o.velocity(),
+                );
             }
         }
 
-        let collision = min_clearance < cfg.collision_margin;
-        let damping = T::lit(2.0) * cfg.damping_ratio * (f.k_a * cfg.base_inertia()).sqrt();
-        tau -= qd * damping;
+        // Self-collision pairs: the same field between the two closest axis
+        // points, on both links (relative Jacobian J_first − J_second).
+        let mut min_self = T::lit(f64::INFINITY);
+        let fs = FieldParams {
+            rho_o: cfg.self_collision.influence,
+            ..*f
+        };
+        for p in arm.self_pairs().pairs() {
+            let (Some(a), Some(b)) = (world.get(p.first), world.get(p.second)) else {
+                return Err(Error::OutOfRange("self-collision pair capsule index"));
+            };
+            let c = capsule_pair_clearance((p.first, a), (p.second, b))?;
+            min_self = min_self.min(c.clearance);
+            if c.clearance < nearest.clearance {
+                nearest = NearestContact {
+                    clearance: c.clearance,
+                    contact: Some(Contact::SelfPair {
+                        first: p.first,
+                        second: p.second,
+                    }),
+                };
+            }
+            if !cfg.self_collision.enabled || !crate::field::below(c.clearance, fs.rho_o) {
+                continue;
+            }
+            let mut j = SMatrix::<T, 3, N>::zeros();
+            if let Some(l) = c.first_attachment.link() {
+                j += point_jacobian_world(model, &mut self.data, &q, l, &c.on_first_axis)?;
+            }
+            if let Some(l) = c.second_attachment.link() {
+                j -= point_jacobian_world(model, &mut self.data, &q, l, &c.on_second_axis)?;
+            }
+            repel(
+                &mut tau,
+                &mut velocity_inertia,
+                &mut repulsive_inertia,
+                &fs,
+                &j,
+                &c.normal,
+                c.clearance,
+                &Vector3::zeros(),
+            );
+        }
+        Ok(FieldEvaluation {
+            tau,
+            base_inertia: inertia,
+            velocity_inertia,
+            attractive_velocity_scalar: attractive_scalar,
+            attractive_velocity_inertia: attractive_matrix,
+            repulsive_velocity_inertia: repulsive_inertia,
+            min_clearance,
+            closest_obstacle: closest,
+            min_self_clearance: min_self,
+            nearest,
+            goal_distance: rho_g,
+        })
+    }
+
+    /// Advances the virtual dynamics by one step of `config.dt` against the
+    /// obstacles `obstacles` (at their current positions, with their
+    /// velocities) and returns the next reference state.
+    ///
+    /// Before the first step the start and the goal are checked
+    /// ([`Planner::check_endpoints`]). Every step is guarded: the integrated
+    /// motion is certified by conservative advancement
+    /// ([`crate::motion_guard`]) against every obstacle, the table and the
+    /// self-collision pairs, and cut short where a pair would come closer
+    /// than `collision_margin` (then [`StepStatus::Collision`], velocity
+    /// zero). The guard costs nothing while every pair is farther than the
+    /// step could move it.
+    ///
+    /// # Errors
+    /// [`Error::StartInCollision`] / [`Error::GoalInCollision`] on the first
+    /// step; more obstacles than [`MAX_OBSTACLES`]; a numerical failure (the
+    /// state is then unchanged).
+    pub fn step<const C: usize>(
+        &mut self,
+        model: &ArmModel<T, N>,
+        arm: &ArmCapsules<T, C>,
+        obstacles: &[Obstacle<T>],
+    ) -> Result<PlannerOutput<T, N>, Error> {
+        if obstacles.len() > MAX_OBSTACLES {
+            return Err(Error::CapacityExceeded("planner obstacles"));
+        }
+        if self.steps == 0 {
+            self.check_endpoints(model, arm, obstacles)?;
+        }
+        let cfg = self.config;
+        let f = &cfg.field;
+        let q = self.q;
+        let qd = self.qd;
+        let mut cdata = CollisionData::<T, C>::new();
+        let e = self.evaluate_field(model, arm, &mut cdata, obstacles, &q, &qd)?;
+        let rho_g = e.goal_distance;
+        let walking = self.walk_left > 0;
+        let margin = cfg.collision_margin;
+        let inside = e.nearest.clearance < margin;
+        let output = |q, qd, qdd, status, fraction, contact| PlannerOutput {
+            q,
+            qd,
+            qdd,
+            status,
+            min_clearance: e.min_clearance,
+            closest_obstacle: e.closest_obstacle,
+            min_self_clearance: e.min_self_clearance,
+            step_fraction: fraction,
+            contact,
+            goal_distance: rho_g,
+        };
 
         // Reached?
-        let at_goal = match &self.goal {
+        let at_goal = match &self.field_goal {
             Goal::Joint(g) => (q - g).amax() <= cfg.goal_tolerance,
             Goal::Cartesian(_) => rho_g <= cfg.ee_tolerance,
         };
-        if self.reached || (at_goal && qd.amax() <= cfg.settle_speed && !walking) {
+        // A first-order command stops at once: no settling asked.
+        let settled =
+            matches!(cfg.scheme, IntegrationScheme::FirstOrder(_)) || qd.amax() <= cfg.settle_speed;
+        if self.reached || (at_goal && settled && !walking) {
             self.reached = true;
             self.qd = SVector::zeros();
             self.steps += 1;
             self.time += cfg.dt;
-            return Ok(PlannerOutput {
+            let (status, contact) = if inside {
+                (StepStatus::Collision, Some(e.nearest))
+            } else {
+                (StepStatus::Reached, None)
+            };
+            return Ok(output(
                 q,
-                qd: SVector::zeros(),
-                qdd: SVector::zeros(),
-                status: if collision {
-                    StepStatus::Collision
-                } else {
-                    StepStatus::Reached
-                },
-                min_clearance,
-                closest_obstacle: closest,
-                goal_distance: rho_g,
-            });
+                SVector::zeros(),
+                SVector::zeros(),
+                status,
+                T::zero(),
+                contact,
+            ));
         }
 
-        let chol =
-            nalgebra::Cholesky::new(inertia).ok_or(Error::NumericalFailure("planner inertia"))?;
-        let qdd = chol.solve(&tau);
-        if !qdd.iter().all(|x| x.finite()) {
-            return Err(Error::NumericalFailure("planner acceleration"));
-        }
-        // Semi-implicit Euler with the speed limit (uniform scaling keeps the direction).
-        let mut qd_new = qd + qdd * cfg.dt;
-        let mut scale = T::one();
-        for i in 0..N {
-            let a = qd_new[i].abs();
-            if a > cfg.velocity_limit[i] {
-                scale = scale.min(cfg.velocity_limit[i] / a);
+        // A sampled escape follows its certified segment instead of the field.
+        let following = walking && cfg.escape.enabled && cfg.escape.sampling.enabled;
+        let (mut q_new, mut qd_new, mut arrived) = if following {
+            escape::follow(&cfg, &q, &qd, &self.sub_goal)
+        } else {
+            let mut qd_new = match &cfg.scheme {
+                IntegrationScheme::SecondOrder => {
+                    let mut tau = e.tau;
+                    let mut inertia = e.base_inertia;
+                    let velocity_inertia = e.velocity_inertia;
+                    match cfg.velocity_sign {
+                        VelocityTermSign::Inertia => inertia += velocity_inertia,
+                        VelocityTermSign::PaperLiteral => {
+                            // Keep A positive definite: λ_max(S) ≤ trace(S) for S ⪰ 0, so
+                            // scaling S to trace ≤ 0.9 m_b leaves A ⪰ 0.1 m_b.
+                            let tr = velocity_inertia.trace();
+                            let limit = T::lit(0.9) * inertia[(0, 0)];
+                            let s = if tr > limit { limit / tr } else { T::one() };
+                            inertia -= velocity_inertia * s;
+                        }
+                    }
+                    let damping =
+                        T::lit(2.0) * cfg.damping_ratio * (f.k_a * cfg.base_inertia()).sqrt();
+                    tau -= qd * damping;
+                    let chol = nalgebra::Cholesky::new(inertia)
+                        .ok_or(Error::NumericalFailure("planner inertia"))?;
+                    let qdd = chol.solve(&tau);
+                    if !qdd.iter().all(|x| x.finite()) {
+                        return Err(Error::NumericalFailure("planner acceleration"));
+                    }
+                    // Semi-implicit Euler.
+                    qd + qdd * cfg.dt
+                }
+                IntegrationScheme::FirstOrder(fo) => first_order::commanded_velocity(
+                    fo,
+                    cfg.velocity_sign,
+                    cfg.virtual_mass,
+                    cfg.dt,
+                    &e,
+                    &qd,
+                    if walking {
+                        (q - self.sub_goal).norm()
+                    } else {
+                        rho_g
+                    },
+                )?,
+            };
+            // The speed limit (uniform scaling keeps the direction).
+            let mut scale = T::one();
+            for i in 0..N {
+                let a = qd_new[i].abs();
+                if a > cfg.velocity_limit[i] {
+                    scale = scale.min(cfg.velocity_limit[i] / a);
+                }
             }
-        }
-        qd_new *= scale;
-        let mut q_new = q + qd_new * cfg.dt;
+            qd_new *= scale;
+            (q + qd_new * cfg.dt, qd_new, false)
+        };
         for (i, l) in model.limits().iter().enumerate() {
             if q_new[i] < l.lower {
                 q_new[i] = l.lower;
@@ -807,6 +1178,45 @@ impl<T: Real, const N: usize> Planner<T, N> {
             } else if q_new[i] > l.upper {
                 q_new[i] = l.upper;
                 qd_new[i] = qd_new[i].min(T::zero());
+            }
+        }
+
+        // The guard: certify the straight joint-space motion q → q_new
+        // against every pair, cut it short at the margin.
+        let dq = q_new - q;
+        let bounds = SweepBounds::new(model, arm)?;
+        let reach = bounds.max_motion(&dq);
+        let mut fraction = T::one();
+        let mut blocked = inside;
+        let mut contact = if inside { Some(e.nearest) } else { None };
+        if e.min_clearance - margin < reach || e.min_self_clearance - margin < reach + reach {
+            let a = advance(
+                &bounds,
+                arm,
+                model,
+                &mut self.data,
+                &mut cdata,
+                obstacles,
+                &q,
+                &dq,
+                margin,
+            )?;
+            fraction = a.fraction;
+            if a.fraction < T::one() {
+                arrived = false;
+                q_new = q + dq * a.fraction;
+                qd_new = if a.blocked {
+                    SVector::zeros()
+                } else {
+                    qd_new * a.fraction
+                };
+            }
+            if a.blocked {
+                blocked = true;
+                contact = Some(a.nearest);
+            } else if inside {
+                // Inside the margin but allowed to move away.
+                contact = Some(a.nearest);
             }
         }
         let qdd_eff = (qd_new - qd) / cfg.dt;
@@ -821,6 +1231,18 @@ impl<T: Real, const N: usize> Planner<T, N> {
             self.walk_left -= 1;
             self.best_goal_distance = T::lit(f64::INFINITY);
             self.stall_count = 0;
+            if following && arrived && !blocked {
+                // At the sub-goal: the goal, or the next sampled sub-goal.
+                let at_goal = matches!(self.goal, Goal::Joint(g) if g == self.sub_goal);
+                if at_goal || self.walk_left == 0 {
+                    self.walk_left = 0;
+                } else {
+                    match self.sampled_sub_goal(model, arm, obstacles, &q_new, false)? {
+                        Some(s) => self.sub_goal = s,
+                        None => self.walk_left = 0,
+                    }
+                }
+            }
         } else if rho_g
             < self.best_goal_distance
                 - cfg
@@ -836,7 +1258,24 @@ impl<T: Real, const N: usize> Planner<T, N> {
             let stalled = (self.stall_count >= window && qd_new.amax() < cfg.escape.stall_speed)
                 || self.stall_count >= window.saturating_mul(10);
             if stalled {
-                if cfg.escape.enabled && self.escapes < cfg.escape.max_escapes {
+                if cfg.escape.enabled
+                    && cfg.escape.sampling.enabled
+                    && self.escapes < cfg.escape.max_escapes
+                {
+                    self.escapes += 1;
+                    self.stall_count = 0;
+                    status = StepStatus::Escaping;
+                    qd_new = SVector::zeros();
+                    match self.sampled_sub_goal(model, arm, obstacles, &q_new, true)? {
+                        Some(s) => {
+                            self.sub_goal = s;
+                            self.walk_left = cfg.escape.sampling.walk_budget;
+                        }
+                        // Nothing certified from here: the field goes on and
+                        // the next stall tries again (new samples).
+                        None => status = StepStatus::Moving,
+                    }
+                } else if cfg.escape.enabled && self.escapes < cfg.escape.max_escapes {
                     let mut d = SVector::<T, N>::from_fn(|_, _| self.rng.symmetric::<T>());
                     let n = d.norm();
                     if n > T::lit(1e-9) {
@@ -860,7 +1299,7 @@ impl<T: Real, const N: usize> Planner<T, N> {
                 }
             }
         }
-        if collision {
+        if blocked {
             status = StepStatus::Collision;
         }
 
@@ -868,15 +1307,7 @@ impl<T: Real, const N: usize> Planner<T, N> {
         self.qd = qd_new;
         self.steps += 1;
         self.time += cfg.dt;
-        Ok(PlannerOutput {
-            q: q_new,
-            qd: qd_new,
-            qdd: qdd_eff,
-            status,
-            min_clearance,
-            closest_obstacle: closest,
-            goal_distance: rho_g,
-        })
+        Ok(output(q_new, qd_new, qdd_eff, status, fraction, contact))
     }
 }
 
@@ -922,21 +1353,25 @@ pub enum Outcome<T: Real, const N: usize> {
         /// Distance to the goal there (rad or m).
         goal_distance: T,
     },
-    /// The arm collided (clearance below the margin) at `q`.
+    /// Blocked at the collision margin at `q` (the arm is not inside it: see
+    /// [`StepStatus::Collision`]).
     Collision {
         /// Where, rad.
         q: SVector<T, N>,
-        /// The clearance, m.
+        /// The clearance of the blocking pair there, m (≥ the margin, within
+        /// [`crate::motion_guard::CONTACT_TOLERANCE`], unless an obstacle
+        /// moved into the margin).
         clearance: T,
-        /// The obstacle hit.
-        obstacle: usize,
+        /// The blocking pair.
+        contact: Option<Contact>,
     },
     /// The step budget ran out before the goal.
     StepBudgetExhausted,
 }
 
-/// A whole planned path: waypoints (at most `CAP`, spaced by at least the
-/// recording spacing, first = start, last = final state), outcome and figures.
+/// A whole planned path: waypoints (at most `CAP`; consecutive ones at most
+/// the requested spacing apart, first = start, last = final state), outcome
+/// and figures.
 #[derive(Debug, Clone)]
 pub struct PlannedPath<T: Real, const N: usize, const CAP: usize> {
     /// The waypoints.
@@ -953,14 +1388,118 @@ pub struct PlannedPath<T: Real, const N: usize, const CAP: usize> {
     pub peak_speed: T,
 }
 
+/// The figures of a plan whose waypoints went to a caller's sink
+/// ([`plan_with`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanSummary<T: Real, const N: usize> {
+    /// How the plan ended.
+    pub outcome: Outcome<T, N>,
+    /// Waypoints handed to the sink.
+    pub waypoints: usize,
+    /// Planner steps taken.
+    pub steps: u32,
+    /// Escapes used.
+    pub escapes: u32,
+    /// Minimum whole-arm clearance seen along the plan, m.
+    pub min_clearance: T,
+    /// Largest joint speed of the virtual motion, rad/s.
+    pub peak_speed: T,
+}
+
+/// Keeps planner states as waypoints so that consecutive waypoints are at
+/// most `spacing` apart (joint-space norm): a state is kept when the next one
+/// would be farther than `spacing` from the last kept waypoint; a single step
+/// longer than `spacing` is subdivided along its straight joint-space segment
+/// (the segment the step guard certified).
+struct Recorder<T: Real, const N: usize> {
+    spacing: T,
+    kept: Waypoint<T, N>,
+    seen: Waypoint<T, N>,
+    count: usize,
+}
+
+impl<T: Real, const N: usize> Recorder<T, N> {
+    fn new(
+        start: Waypoint<T, N>,
+        spacing: T,
+        sink: &mut impl FnMut(&Waypoint<T, N>) -> Result<(), Error>,
+    ) -> Result<Self, Error> {
+        sink(&start)?;
+        Ok(Self {
+            spacing,
+            kept: start,
+            seen: start,
+            count: 1,
+        })
+    }
+
+    fn keep(
+        &mut self,
+        w: Waypoint<T, N>,
+        sink: &mut impl FnMut(&Waypoint<T, N>) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        sink(&w)?;
+        self.kept = w;
+        self.count += 1;
+        Ok(())
+    }
+
+    fn observe(
+        &mut self,
+        w: Waypoint<T, N>,
+        sink: &mut impl FnMut(&Waypoint<T, N>) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        if (w.q - self.kept.q).norm() > self.spacing {
+            if self.seen.q != self.kept.q {
+                self.keep(self.seen, sink)?;
+            }
+            let from = self.kept;
+            let d = (w.q - from.q).norm();
+            if d > self.spacing {
+                // ceil(d / spacing) pieces, each at most `spacing` long.
+                let mut pieces = 1u32;
+                while T::lit(f64::from(pieces)) * self.spacing < d && pieces < u32::MAX {
+                    pieces += 1;
+                }
+                for i in 1..pieces {
+                    let s = T::lit(f64::from(i)) / T::lit(f64::from(pieces));
+                    self.keep(
+                        Waypoint {
+                            t: from.t + (w.t - from.t) * s,
+                            q: from.q + (w.q - from.q) * s,
+                        },
+                        sink,
+                    )?;
+                }
+            }
+        }
+        self.seen = w;
+        Ok(())
+    }
+
+    fn finish(
+        &mut self,
+        sink: &mut impl FnMut(&Waypoint<T, N>) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        if self.seen.q != self.kept.q || self.count == 1 {
+            self.keep(self.seen, sink)?;
+        }
+        Ok(())
+    }
+}
+
 /// Runs the planner from `q0` to an outcome (at most `config.max_steps`
-/// steps) and records the path. Waypoints are kept when the arm has moved by
-/// at least `spacing` rad (joint-space norm) since the last kept one; when the
-/// `CAP` buffer fills, every other waypoint is dropped and the spacing doubled,
-/// so any path fits.
-pub fn plan<T: Real, const N: usize, const CAP: usize, A: ArmShape<T, N>>(
+/// steps) and records the path into a `CAP`-waypoint buffer: consecutive
+/// waypoints are at most `spacing` rad apart (joint-space norm; see
+/// [`plan_with`]), the first is `q0`, the last the final state.
+///
+/// # Errors
+/// [`Error::CapacityExceeded`] when the path needs more than `CAP` waypoints
+/// at this spacing (nothing is thinned: plan with a larger `CAP` or spacing);
+/// as [`plan_with`] otherwise.
+pub fn plan<T: Real, const N: usize, const CAP: usize, const C: usize>(
     model: &ArmModel<T, N>,
-    arm: &A,
+    arm: &ArmCapsules<T, C>,
     obstacles: &[Obstacle<T>],
     config: PlannerConfig<T, N>,
     goal: Goal<T, N>,
@@ -970,94 +1509,103 @@ pub fn plan<T: Real, const N: usize, const CAP: usize, A: ArmShape<T, N>>(
     if CAP < 2 {
         return Err(Error::CapacityExceeded("path capacity must be >= 2"));
     }
+    let mut waypoints = heapless::Vec::<Waypoint<T, N>, CAP>::new();
+    let summary = plan_with(model, arm, obstacles, config, goal, q0, spacing, |w| {
+        waypoints
+            .push(*w)
+            .map_err(|_| Error::CapacityExceeded("path waypoints at the requested spacing"))
+    })?;
+    Ok(PlannedPath {
+        waypoints,
+        outcome: summary.outcome,
+        steps: summary.steps,
+        escapes: summary.escapes,
+        min_clearance: summary.min_clearance,
+        peak_speed: summary.peak_speed,
+    })
+}
+
+/// Runs the planner from `q0` to an outcome (at most `config.max_steps`
+/// steps), handing each waypoint to `sink` as it is recorded: the first is
+/// `q0` (t = 0), the last the final state, and consecutive waypoints are at
+/// most `spacing` rad apart (joint-space norm). A planner state is kept when
+/// the next one would be farther than `spacing` from the last waypoint; a
+/// step longer than `spacing` is subdivided along its straight joint-space
+/// segment (times interpolated). A sink that returns an error (for example
+/// a full buffer) ends the plan with that error.
+///
+/// # Errors
+/// [`Error::OutOfRange`] for a spacing that is not > 0; the errors of
+/// [`Planner::new`] and [`Planner::step`]; the sink's.
+#[allow(clippy::too_many_arguments)]
+pub fn plan_with<T: Real, const N: usize, const C: usize>(
+    model: &ArmModel<T, N>,
+    arm: &ArmCapsules<T, C>,
+    obstacles: &[Obstacle<T>],
+    config: PlannerConfig<T, N>,
+    goal: Goal<T, N>,
+    q0: SVector<T, N>,
+    spacing: T,
+    mut sink: impl FnMut(&Waypoint<T, N>) -> Result<(), Error>,
+) -> Result<PlanSummary<T, N>, Error> {
     if !(spacing.finite() && spacing > T::zero()) {
         return Err(Error::OutOfRange("waypoint spacing must be > 0"));
     }
     let mut planner = Planner::new(model, config, goal, q0)?;
-    let mut path = PlannedPath {
-        waypoints: heapless::Vec::new(),
+    let mut summary = PlanSummary {
         outcome: Outcome::StepBudgetExhausted,
+        waypoints: 0,
         steps: 0,
         escapes: 0,
         min_clearance: T::lit(f64::INFINITY),
         peak_speed: T::zero(),
     };
-    let mut spacing = spacing;
-    let _ = path.waypoints.push(Waypoint {
-        t: T::zero(),
-        q: q0,
-    });
-    let mut last = q0;
+    let mut rec = Recorder::new(
+        Waypoint {
+            t: T::zero(),
+            q: q0,
+        },
+        spacing,
+        &mut sink,
+    )?;
     for _ in 0..config.max_steps {
-        let q_before = *planner.q();
         let out = planner.step(model, arm, obstacles)?;
-        path.min_clearance = path.min_clearance.min(out.min_clearance);
-        path.peak_speed = path.peak_speed.max(out.qd.amax());
+        summary.min_clearance = summary.min_clearance.min(out.min_clearance);
+        summary.peak_speed = summary.peak_speed.max(out.qd.amax());
         let done = match out.status {
             StepStatus::Reached => Some(Outcome::Reached),
             StepStatus::Stalled => Some(Outcome::Stalled {
                 q: out.q,
                 goal_distance: out.goal_distance,
             }),
-            StepStatus::Collision => Some(Outcome::Collision {
-                q: q_before,
-                clearance: out.min_clearance,
-                obstacle: out.closest_obstacle,
-            }),
+            StepStatus::Collision => {
+                let c = out.contact.unwrap_or(NearestContact {
+                    clearance: out.min_clearance,
+                    contact: None,
+                });
+                Some(Outcome::Collision {
+                    q: out.q,
+                    clearance: c.clearance,
+                    contact: c.contact,
+                })
+            }
             _ => None,
         };
-        if (out.q - last).norm() >= spacing || done.is_some() {
-            if path.waypoints.is_full() {
-                // Keep the first waypoint and every second one after it.
-                let mut index = 0usize;
-                path.waypoints.retain(|_| {
-                    let keep = index.is_multiple_of(2);
-                    index += 1;
-                    keep
-                });
-                spacing *= T::lit(2.0);
-            }
-            if done.is_none() || (out.q - last).norm() > T::zero() || path.waypoints.len() == 1 {
-                let _ = path.waypoints.push(Waypoint {
-                    t: planner.time(),
-                    q: out.q,
-                });
-            }
-            last = out.q;
-        }
+        rec.observe(
+            Waypoint {
+                t: planner.time(),
+                q: out.q,
+            },
+            &mut sink,
+        )?;
         if let Some(o) = done {
-            path.outcome = o;
+            summary.outcome = o;
             break;
         }
     }
-    path.steps = planner.steps();
-    path.escapes = planner.escapes();
-    Ok(path)
-}
-
-impl<T: Real, const N: usize, const C: usize> ArmShape<T, N>
-    for crate::collision::ArmCapsules<T, C>
-{
-    fn capsule_count(&self) -> usize {
-        self.capsules().len()
-    }
-    fn world_capsule(
-        &self,
-        model: &ArmModel<T, N>,
-        data: &ArmData<T, N>,
-        k: usize,
-    ) -> Option<PlacedCapsule<T>> {
-        let c = self.capsules().get(k)?;
-        let link = c.attachment().link();
-        let pose = match link {
-            Some(i) => *data.link_pose(i)?,
-            None => *model.base(),
-        };
-        Some(PlacedCapsule {
-            link,
-            a: pose.transform_point(c.a()),
-            b: pose.transform_point(c.b()),
-            radius: c.radius(),
-        })
-    }
+    rec.finish(&mut sink)?;
+    summary.waypoints = rec.count;
+    summary.steps = planner.steps();
+    summary.escapes = planner.escapes();
+    Ok(summary)
 }

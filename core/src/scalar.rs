@@ -13,6 +13,10 @@ pub trait Real: RealField + Copy + Default {
     fn as_f64(self) -> f64;
     /// `true` when the value is neither NaN nor infinite.
     fn finite(self) -> bool;
+    /// `(sin x, cos x)` computed in this type by [`crate::trig`] (range
+    /// reduction and minimax polynomials; error ≤ 1 ulp, see there). Much
+    /// cheaper than `sin_cos` from `libm` on a single-precision FPU.
+    fn fast_sin_cos(self) -> (Self, Self);
 }
 
 impl Real for f64 {
@@ -28,6 +32,10 @@ impl Real for f64 {
     fn finite(self) -> bool {
         self.is_finite()
     }
+    #[inline(always)]
+    fn fast_sin_cos(self) -> (Self, Self) {
+        crate::trig::sin_cos_f64(self)
+    }
 }
 
 impl Real for f32 {
@@ -42,6 +50,10 @@ impl Real for f32 {
     #[inline(always)]
     fn finite(self) -> bool {
         self.is_finite()
+    }
+    #[inline(always)]
+    fn fast_sin_cos(self) -> (Self, Self) {
+        crate::trig::sin_cos_f32(self)
     }
 }
 

@@ -1,5 +1,7 @@
-//! Named scenes: the paper's scenario (Section VI) as a preset.
+//! Named scenes: the paper's scenario (Section VI) as a preset, on the Gen3's
+//! mounting table.
 
+use crate::collision::gen3_mounting_table;
 use crate::error::Error;
 use crate::geometry::{Obstacle, Shape};
 use crate::scalar::Real;
@@ -27,8 +29,20 @@ fn v3<T: Real>(p: [f64; 3]) -> Vector3<T> {
     Vector3::new(T::lit(p[0]), T::lit(p[1]), T::lit(p[2]))
 }
 
-/// The paper's three static obstacles, in the order cylinder, sphere 1, sphere 2.
-pub fn paper_obstacles<T: Real>() -> Result<[Obstacle<T>; 3], Error> {
+/// The paper's scene as the project runs it: the paper's three static
+/// obstacles (cylinder, sphere 1, sphere 2) and the Gen3's mounting table
+/// ([`gen3_mounting_table`]: the half-space z ≤ 0 the base stands on, base
+/// capsule exempt) as the fourth. The paper has no table; a real arm stands on
+/// one, and without it a plan may pass a link below the base plane. Drop the
+/// last element (or use [`paper_obstacles_without_table`]) to switch it off.
+pub fn paper_obstacles<T: Real>() -> Result<[Obstacle<T>; 4], Error> {
+    let [c, s1, s2] = paper_obstacles_without_table()?;
+    Ok([c, s1, s2, gen3_mounting_table()])
+}
+
+/// The paper's three static obstacles exactly (cylinder, sphere 1, sphere 2),
+/// without the mounting table.
+pub fn paper_obstacles_without_table<T: Real>() -> Result<[Obstacle<T>; 3], Error> {
     let (c, r, h) = PAPER_CYLINDER;
     Ok([
         Obstacle::fixed(Shape::cylinder_z(v3(c), T::lit(r), T::lit(h))?),

@@ -2,7 +2,7 @@
 //! computed-torque control, one call per control tick (the paper's Section V
 //! layout: optimiser → computed-torque controller → plant).
 
-use crate::control::{ComputedTorque, CtcOutput, JointReference};
+use crate::control::{ComputedTorque, CtcOutput, CtcState, JointReference};
 use crate::error::Error;
 use crate::kinematics::ArmData;
 use crate::model::ArmModel;
@@ -65,6 +65,36 @@ impl<T: Real, const N: usize, const CAP: usize> TrajectoryTracker<T, N, CAP> {
             qdd: s.qdd,
         };
         let control = self.controller.step(model, data, q, qd, &reference)?;
+        Ok(TrackingOutput {
+            reference,
+            control,
+            finished: t >= self.trajectory.duration(),
+        })
+    }
+
+    /// As [`TrajectoryTracker::update`], with the controller's integral action
+    /// when enabled ([`ComputedTorque::step_with_state`]; `dt` is the control
+    /// period, s, over which `state`'s integral advances).
+    #[allow(clippy::too_many_arguments)]
+    pub fn update_with_state(
+        &self,
+        model: &ArmModel<T, N>,
+        data: &mut ArmData<T, N>,
+        state: &mut CtcState<T, N>,
+        t: T,
+        dt: T,
+        q: &SVector<T, N>,
+        qd: &SVector<T, N>,
+    ) -> Result<TrackingOutput<T, N>, Error> {
+        let s = self.trajectory.evaluate(t)?;
+        let reference = JointReference {
+            q: s.q,
+            qd: s.qd,
+            qdd: s.qdd,
+        };
+        let control = self
+            .controller
+            .step_with_state(model, data, state, q, qd, &reference, dt)?;
         Ok(TrackingOutput {
             reference,
             control,

@@ -4,7 +4,7 @@
 
 use eapf_core::collision::{
     arm_clearance, gen3_capsules, ArmCapsules, Attachment, CollisionData, LinkCapsule,
-    PairClearance, GEN3_CAPSULE_COUNT, GEN3_CAPSULE_RADIUS,
+    PairClearance, GEN3_CAPSULE_COUNT, GEN3_CAPSULE_FIT,
 };
 use eapf_core::gen3::gen3;
 use eapf_core::geometry::{Obstacle, Shape};
@@ -78,10 +78,12 @@ fn all_pairs(arm: &mut Arm, q: &Q, obstacles: &[Obstacle<f64>]) -> Vec<PairClear
     out
 }
 
-/// Capsule endpoints are the URDF joint origins computed by Pinocchio (and the
-/// end effector), at q = 0, the goal and the ten random cases.
+/// Capsules are the fitted ones (`GEN3_CAPSULE_FIT`) placed by their link's
+/// DH frame, whose origin is Pinocchio's (`mdh_frame_origins_world`), and the
+/// end-effector point is Pinocchio's end effector, at q = 0, the goal and the
+/// ten random cases. (Containment of Kinova's meshes: `capsule_fit.rs`.)
 #[test]
-fn gen3_capsules_follow_the_joint_origins() {
+fn gen3_capsules_are_the_fit_on_the_dh_frames() {
     let refd = load();
     let mut arm = arm();
     assert_eq!(arm.caps.capsules().len(), 9);
@@ -90,7 +92,7 @@ fn gen3_capsules_follow_the_joint_origins() {
     cases.push(&refd["named_cases"]["goal"]);
     for case in cases {
         let q = qvec(&case["q"]);
-        let jo: Vec<V> = case["joint_origins_world"]
+        let dh_origins: Vec<V> = case["mdh_frame_origins_world"]
             .as_array()
             .unwrap()
             .iter()
@@ -105,15 +107,19 @@ fn gen3_capsules_follow_the_joint_origins() {
         let w = arm
             .cdata
             .update(&arm.caps, &arm.model, &mut arm.data, &q)
-            .unwrap();
-        // Chain: base origin → joint 1 → … → joint 7 → end effector.
-        let mut chain = vec![V::zeros()];
-        chain.extend(jo.iter().copied());
-        chain.push(ee);
-        for (k, cap) in w.iter().enumerate().take(8) {
-            assert!((cap.a - chain[k]).norm() < 1e-12, "capsule {k} start");
-            assert!((cap.b - chain[k + 1]).norm() < 1e-12, "capsule {k} end");
-            assert_eq!(cap.radius, GEN3_CAPSULE_RADIUS[k]);
+            .unwrap()
+            .to_vec();
+        for (k, (a, b, r)) in GEN3_CAPSULE_FIT.iter().enumerate() {
+            let pose = if k == 0 {
+                *arm.model.base()
+            } else {
+                let p = *arm.data.link_pose(k - 1).unwrap();
+                assert!((p.pos - dh_origins[k - 1]).norm() < 1e-12, "DH frame {k}");
+                p
+            };
+            assert!((w[k].a - pose.transform_point(&vec3_of(a))).norm() < 1e-12);
+            assert!((w[k].b - pose.transform_point(&vec3_of(b))).norm() < 1e-12);
+            assert_eq!(w[k].radius, *r);
         }
         assert!((w[8].a - ee).norm() < 1e-12 && (w[8].b - ee).norm() < 1e-12);
         assert_eq!(w[8].radius, 0.0);
@@ -122,6 +128,10 @@ fn gen3_capsules_follow_the_joint_origins() {
             assert_eq!(cap.attachment, Attachment::Link((k - 1).min(6)));
         }
     }
+}
+
+fn vec3_of(p: &[f64; 3]) -> V {
+    v(p[0], p[1], p[2])
 }
 
 /// Clearance against a brute force independent of the geometry module:
@@ -252,7 +262,7 @@ fn sample_surface(s: &Shape<f64>, h: f64) -> Vec<V> {
                 }
             }
         }
-        Shape::Capsule(_) => unreachable!("not sampled here"),
+        Shape::Capsule(_) | Shape::HalfSpace(_) => unreachable!("not sampled here"),
     }
     out
 }
@@ -385,24 +395,29 @@ fn paper_scene_straight_line_collides_near_s_0_3() {
     ));
 }
 
-/// A known colliding configuration: a small ball at the elbow (joint-4 origin).
+/// A known colliding configuration: a small ball 5 cm from the middle of the
+/// half-arm-2 capsule's axis, perpendicular to it.
 #[test]
-fn ball_at_the_elbow_collides() {
+fn ball_at_the_half_arm_collides() {
     let mut arm = arm();
     let q = Q::from_row_slice(&[0.3, 0.5, -0.2, 1.2, 0.0, 0.4, 0.0]);
     arm.cdata
         .update(&arm.caps, &arm.model, &mut arm.data, &q)
         .unwrap();
-    let elbow = arm.cdata.world_capsules()[3].b;
+    let cap = arm.cdata.world_capsules()[3];
+    let mid = (cap.a + cap.b) * 0.5;
+    let side = (cap.b - cap.a).cross(&V::x()).normalize();
     let obstacles = [Obstacle::fixed(
-        Shape::sphere(elbow + v(0.0, 0.0, 0.05), 0.03).unwrap(),
+        Shape::sphere(mid + side * 0.05, 0.03).unwrap(),
     )];
     let rep = arm.cdata.clearance(&obstacles).unwrap().unwrap();
     assert!(rep.colliding);
-    // Centre 0.05 from the axis point, capsule radius 0.045: depth 0.045 + 0.03 − 0.05.
+    assert_eq!(rep.min.capsule, 3);
+    // Centre 0.05 from the axis point: depth = capsule radius + 0.03 − 0.05.
+    let expected = 0.05 - 0.03 - cap.radius;
     assert!(
-        (rep.min.clearance + 0.025).abs() < 1e-9,
-        "{}",
+        (rep.min.clearance - expected).abs() < 1e-9,
+        "{} vs {expected}",
         rep.min.clearance
     );
     assert!(arm.cdata.in_collision(&obstacles).unwrap());

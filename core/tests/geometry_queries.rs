@@ -1,7 +1,7 @@
 //! Obstacle geometry against closed forms, independent membership tests and
 //! brute force (dense sampling of surfaces and segments), f64 and f32.
 
-use eapf_core::geometry::{segment_segment_params, Obstacle, Shape, GOLDEN_SECTION_T_TOLERANCE};
+use eapf_core::geometry::{segment_segment_params, Obstacle, Shape, SEGMENT_QUERY_RELATIVE_ERROR};
 use eapf_core::{Error, Real};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use rand::rngs::StdRng;
@@ -77,6 +77,7 @@ fn inside(s: &Shape<f64>, p: &V) -> bool {
             };
             (p - (x.a() + d * t)).norm() <= x.radius()
         }
+        Shape::HalfSpace(x) => x.normal().dot(p) <= x.offset(),
     }
 }
 
@@ -172,6 +173,8 @@ fn surface_samples(s: &Shape<f64>, h: f64) -> Vec<V> {
                 }
             }
         }
+        // Unbounded: not sampled (its queries are tested in half_space.rs).
+        _ => {}
     }
     out
 }
@@ -293,8 +296,8 @@ fn point_queries_finite_at_special_points() {
 }
 
 /// Segment queries: the reported distance is the minimum over the segment of
-/// the point signed distance, to within the golden-section bound (cylinder,
-/// box) or exactly (sphere, capsule). The truth is a two-level dense sampling:
+/// the point signed distance, to within the documented bound (cylinder, box)
+/// or exactly (sphere, capsule). The truth is a two-level dense sampling:
 /// the convex minimiser lies within one step of the best coarse sample.
 #[test]
 fn segment_queries_match_dense_sampling() {
@@ -337,7 +340,9 @@ fn segment_queries_match_dense_sampling() {
                 "{shape:?} below the minimum"
             );
             let excess = q.distance - best;
-            let bound = GOLDEN_SECTION_T_TOLERANCE * len + 1e-12;
+            let scale = (a - shape.centre()).norm().max((b - shape.centre()).norm())
+                + shape.bounding_radius();
+            let bound = SEGMENT_QUERY_RELATIVE_ERROR * scale + 1e-12;
             assert!(excess <= bound, "{shape:?} excess {excess} > {bound}");
             worst_excess = worst_excess.max(excess / len.max(1e-9));
             // Self-consistency of the reported pair.

@@ -618,11 +618,11 @@ fn invalid_models_are_rejected_with_typed_errors() {
     ));
     // Payloads: negative or NaN mass.
     assert!(matches!(
-        g.with_payload(-1.0, Vector3::zeros()),
+        g.with_payload(&Payload::point_mass(-1.0, Vector3::zeros())),
         Err(Error::NegativeMass(_))
     ));
     assert!(matches!(
-        g.with_payload(f64::NAN, Vector3::zeros()),
+        g.with_payload(&Payload::point_mass(f64::NAN, Vector3::zeros())),
         Err(Error::NonFinite(_))
     ));
 }

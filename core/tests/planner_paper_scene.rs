@@ -196,6 +196,8 @@ fn escape_leaves_a_local_minimum_where_classic_apf_stalls() {
     }
     let mut esc = apf;
     esc.escape.enabled = true;
+    // The escape walks are long: 0.05 rad spacing keeps them within 2048
+    // waypoints (plan refuses to thin).
     let free: Path = plan(
         &model,
         &arm,
@@ -203,7 +205,7 @@ fn escape_leaves_a_local_minimum_where_classic_apf_stalls() {
         esc,
         Goal::Joint(goal),
         paper_start(),
-        0.005,
+        0.05,
     )
     .unwrap();
     assert_eq!(free.outcome, Outcome::Reached);
@@ -274,7 +276,7 @@ fn f32_planner_reaches_the_paper_goal() {
     let arm = gen3_capsules::<f32>();
     let obstacles = paper_obstacles::<f32>().unwrap();
     let cfg = PlannerConfig::eapf(&model);
-    let path: PlannedPath<f32, 7, 256> = plan(
+    let path: PlannedPath<f32, 7, 512> = plan(
         &model,
         &arm,
         &obstacles,

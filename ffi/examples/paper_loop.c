@@ -19,7 +19,11 @@
 #include <string.h>
 #include <math.h>
 
+#ifdef EAPF_LOOP_F32
+#include "eapf_f32.h"
+#else
 #include "eapf.h"
+#endif
 
 #ifdef EAPF_LOOP_F32
 typedef float real;
@@ -43,7 +47,7 @@ typedef double real;
         eapf_status_t st_ = (call);                                              \
         if (st_ != EAPF_OK) {                                                    \
             printf("error %d (%s) at line %d: %s\n", (int)st_,                   \
-                   eapf_status_str((int)st_), __LINE__, #call);                  \
+                   eapf_status_str(st_), __LINE__, #call);                  \
             return 1;                                                            \
         }                                                                        \
     } while (0)
@@ -107,7 +111,7 @@ int eapf_paper_loop(void) {
     TY(planner_config) config;
     TY(plan_result) result;
     TY(planner_output) ref;
-    TY(ctc_output) ctc;
+    TY(controller_output) ctc;
     TY(clearance) cl;
     real start[EAPF_DOF], goal[EAPF_DOF], kp[EAPF_DOF], kd[EAPF_DOF];
     real q[EAPF_DOF], qd[EAPF_DOF], ee[3];
@@ -120,12 +124,12 @@ int eapf_paper_loop(void) {
     CHECK(FN(eapf_scene_init_paper)(mem, size, &scene));
     CHECK(FN(eapf_paper_start)(start, EAPF_DOF));
     CHECK(FN(eapf_paper_goal)(goal, EAPF_DOF));
-    CHECK(FN(eapf_planner_config_preset)(model, EAPF_PRESET_EAPF, &config));
+    CHECK(FN(eapf_planner_config_preset)(model, EAPF_PLANNER_PRESET_EAPF, &config));
 
 #ifndef EAPF_LOOP_NO_PLAN
     /* 1. The whole path (waypoints not kept here: NULL, 0). Left out of the
        firmware (-DEAPF_LOOP_NO_PLAN): it streams only. */
-    CHECK(FN(eapf_plan)(model, scene, &config, EAPF_GOAL_JOINT, goal, EAPF_DOF, start,
+    CHECK(FN(eapf_planner_plan_path)(model, scene, &config, EAPF_GOAL_KIND_JOINT, goal, EAPF_DOF, start,
                         EAPF_DOF, (real)0.05, NULL, 0, &result));
     printf("%s plan outcome %u steps %u escapes %u waypoints %u\n", PREC,
            (unsigned)result.outcome, (unsigned)result.steps, (unsigned)result.escapes,
@@ -139,9 +143,9 @@ int eapf_paper_loop(void) {
 
     /* 2. Streaming: planner step -> computed torque -> plant, every dt. */
     STORAGE(planner, mem, size);
-    CHECK(FN(eapf_planner_init)(mem, size, model, &config, EAPF_GOAL_JOINT, goal, EAPF_DOF,
+    CHECK(FN(eapf_planner_init)(mem, size, model, &config, EAPF_GOAL_KIND_JOINT, goal, EAPF_DOF,
                                 start, EAPF_DOF, &planner));
-    CHECK(FN(eapf_ctc_gains_preset)(EAPF_GAINS_PAPER_EAPF, kp, EAPF_DOF, kd, EAPF_DOF));
+    CHECK(FN(eapf_controller_gains_preset)(EAPF_GAINS_PRESET_PAPER_EAPF, kp, EAPF_DOF, kd, EAPF_DOF));
     STORAGE(controller, mem, size);
     CHECK(FN(eapf_controller_init)(mem, size, kp, EAPF_DOF, kd, EAPF_DOF, 1, &controller));
     memset(qd, 0, sizeof qd);
@@ -152,7 +156,7 @@ int eapf_paper_loop(void) {
     max_tracking = 0;
     peak_torque = 0;
     for (tick = 0; tick < MAX_TICKS; ++tick) {
-        CHECK(FN(eapf_plant_state)(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL));
+        CHECK(FN(eapf_plant_get_state)(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL));
         EAPF_TICK_BEGIN(tick);
         CHECK(FN(eapf_planner_step)(planner, model, scene, &ref));
         CHECK(FN(eapf_controller_step)(controller, model, q, EAPF_DOF, qd, EAPF_DOF, ref.q,
@@ -168,15 +172,15 @@ int eapf_paper_loop(void) {
                 peak_torque = t;
             }
         }
-        CHECK(FN(eapf_plant_state)(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL));
-        CHECK(FN(eapf_clearance)(scene, model, q, EAPF_DOF, &cl));
+        CHECK(FN(eapf_plant_get_state)(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL));
+        CHECK(FN(eapf_scene_clearance)(scene, model, q, EAPF_DOF, &cl));
         if (cl.clearance < min_clearance) {
             min_clearance = cl.clearance;
         }
         if (max_abs_diff(q, ref.q) > max_tracking) {
             max_tracking = max_abs_diff(q, ref.q);
         }
-        if (ref.status == EAPF_STEP_REACHED && planner_reached < 0) {
+        if (ref.status == EAPF_STEP_STATUS_REACHED && planner_reached < 0) {
             planner_reached = tick;
         }
         if (planner_reached >= 0 && max_abs_diff(q, goal) < (real)ARRIVED_TOLERANCE) {

@@ -22,7 +22,7 @@ namespace {
 
 void check(eapf_status_t s, const char *what) {
     if (s != EAPF_OK) {
-        throw std::runtime_error(std::string(what) + ": " + eapf_status_str(static_cast<int>(s)));
+        throw std::runtime_error(std::string(what) + ": " + eapf_status_str(s));
     }
 }
 
@@ -63,24 +63,25 @@ int main() try {
     check(eapf_paper_start(start.data(), start.size()), "start");
     check(eapf_paper_goal(goal.data(), goal.size()), "goal");
     eapf_planner_config_t config{};
-    check(eapf_planner_config_preset(model.get(), EAPF_PRESET_EAPF, &config), "preset");
+    check(eapf_planner_config_preset(model.get(), EAPF_PLANNER_PRESET_EAPF, &config), "preset");
 
     eapf_plan_result_t result{};
-    check(eapf_plan(model.get(), scene.get(), &config, EAPF_GOAL_JOINT, goal.data(), goal.size(),
+    check(eapf_planner_plan_path(model.get(), scene.get(), &config, EAPF_GOAL_KIND_JOINT, goal.data(), goal.size(),
                     start.data(), start.size(), 0.05, nullptr, 0, &result),
           "plan");
-    std::printf("f64 plan outcome %u steps %u escapes %u waypoints %u\n", result.outcome,
+    std::printf("f64 plan outcome %u steps %u escapes %u waypoints %u\n",
+                static_cast<unsigned>(result.outcome),
                 result.steps, result.escapes, result.waypoint_count);
     std::printf("f64 plan min_clearance %.9e peak_speed %.9e\n", result.min_clearance,
                 result.peak_speed);
     std::printf("f64 plan final_error %.9e\n", max_abs_diff(result.q, goal.data()));
 
     eapf_planner_t *raw_planner = nullptr;
-    check(eapf_planner_new(model.get(), &config, EAPF_GOAL_JOINT, goal.data(), goal.size(),
+    check(eapf_planner_new(model.get(), &config, EAPF_GOAL_KIND_JOINT, goal.data(), goal.size(),
                            start.data(), start.size(), &raw_planner),
           "planner");
     PlannerH planner(raw_planner);
-    check(eapf_ctc_gains_preset(EAPF_GAINS_PAPER_EAPF, kp.data(), kp.size(), kd.data(), kd.size()),
+    check(eapf_controller_gains_preset(EAPF_GAINS_PRESET_PAPER_EAPF, kp.data(), kp.size(), kd.data(), kd.size()),
           "gains");
     eapf_controller_t *raw_ctrl = nullptr;
     check(eapf_controller_new(kp.data(), kp.size(), kd.data(), kd.size(), 1, &raw_ctrl),
@@ -97,11 +98,11 @@ int main() try {
     double max_tracking = 0, peak_torque = 0;
     int tick = 0, arrived = -1, planner_reached = -1, saturated_ticks = 0;
     for (; tick < kMaxTicks; ++tick) {
-        check(eapf_plant_state(plant.get(), q.data(), q.size(), qd.data(), qd.size(), nullptr),
+        check(eapf_plant_get_state(plant.get(), q.data(), q.size(), qd.data(), qd.size(), nullptr),
               "state");
         eapf_planner_output_t ref{};
         check(eapf_planner_step(planner.get(), model.get(), scene.get(), &ref), "step");
-        eapf_ctc_output_t ctc{};
+        eapf_controller_output_t ctc{};
         check(eapf_controller_step(controller.get(), model.get(), q.data(), q.size(), qd.data(),
                                    qd.size(), ref.q, EAPF_DOF, ref.qd, EAPF_DOF, ref.qdd,
                                    EAPF_DOF, &ctc),
@@ -109,13 +110,13 @@ int main() try {
         check(eapf_plant_step(plant.get(), ctc.tau, EAPF_DOF, config.dt), "plant step");
         if (ctc.saturated != 0) ++saturated_ticks;
         for (double t : ctc.tau) peak_torque = std::max(peak_torque, std::fabs(t));
-        check(eapf_plant_state(plant.get(), q.data(), q.size(), qd.data(), qd.size(), nullptr),
+        check(eapf_plant_get_state(plant.get(), q.data(), q.size(), qd.data(), qd.size(), nullptr),
               "state");
         eapf_clearance_t cl{};
-        check(eapf_clearance(scene.get(), model.get(), q.data(), q.size(), &cl), "clearance");
+        check(eapf_scene_clearance(scene.get(), model.get(), q.data(), q.size(), &cl), "clearance");
         min_clearance = std::min(min_clearance, cl.clearance);
         max_tracking = std::max(max_tracking, max_abs_diff(q.data(), ref.q));
-        if (ref.status == EAPF_STEP_REACHED && planner_reached < 0) planner_reached = tick;
+        if (ref.status == EAPF_STEP_STATUS_REACHED && planner_reached < 0) planner_reached = tick;
         if (planner_reached >= 0 && max_abs_diff(q.data(), goal.data()) < kArrivedTolerance) {
             arrived = tick + 1;
             break;

@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "eapf.h"
+#include "eapf_f32.h"
 
 #define PAINT_BYTES (16u * 1024u)
 #define PAINT 0xA5C3E1F0u
@@ -86,7 +86,7 @@ int main(void) {
     eapf_plant_f32_t *plant;
     eapf_planner_config_f32_t config;
     eapf_planner_output_f32_t ref;
-    eapf_ctc_output_f32_t ctc;
+    eapf_controller_output_f32_t ctc;
     float start[EAPF_DOF], goal[EAPF_DOF], kp[EAPF_DOF], kd[EAPF_DOF], q[EAPF_DOF],
         qd[EAPF_DOF];
     size_t size, align;
@@ -103,10 +103,10 @@ int main(void) {
     SETUP(scene, eapf_scene_init_paper_f32(mem, size, &scene));
     eapf_paper_start_f32(start, EAPF_DOF);
     eapf_paper_goal_f32(goal, EAPF_DOF);
-    eapf_planner_config_preset_f32(model, EAPF_PRESET_EAPF, &config);
-    SETUP(planner, eapf_planner_init_f32(mem, size, model, &config, EAPF_GOAL_JOINT, goal,
+    eapf_planner_config_preset_f32(model, EAPF_PLANNER_PRESET_EAPF, &config);
+    SETUP(planner, eapf_planner_init_f32(mem, size, model, &config, EAPF_GOAL_KIND_JOINT, goal,
                                          EAPF_DOF, start, EAPF_DOF, &planner));
-    eapf_ctc_gains_preset_f32(EAPF_GAINS_PAPER_EAPF, kp, EAPF_DOF, kd, EAPF_DOF);
+    eapf_controller_gains_preset_f32(EAPF_GAINS_PRESET_PAPER_EAPF, kp, EAPF_DOF, kd, EAPF_DOF);
     SETUP(controller, eapf_controller_init_f32(mem, size, kp, EAPF_DOF, kd, EAPF_DOF, 1,
                                                &controller));
     memset(qd, 0, sizeof qd);
@@ -117,7 +117,7 @@ int main(void) {
     /* Three ticks from the start (the arm moves off towards the obstacles):
        planner step, controller step, plant step (simulation, not firmware work). */
     for (tick = 0; tick < 3; ++tick) {
-        eapf_plant_state_f32(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL);
+        eapf_plant_get_state_f32(plant, q, EAPF_DOF, qd, EAPF_DOF, NULL);
         MEASURE("planner_step", eapf_planner_step_f32(planner, model, scene, &ref));
         MEASURE("controller_step",
                 eapf_controller_step_f32(controller, model, q, EAPF_DOF, qd, EAPF_DOF, ref.q,

@@ -1,11 +1,33 @@
-//! Arm models, kinematics and dynamics.
-#![allow(unsafe_code)] // `#[no_mangle]` exports; pointer access is in the crate root helpers
+//! Arm models: parameters and their validation, kinematics and dynamics.
+#![allow(unsafe_code)] // `#[no_mangle]` exports; pointer access is in `args` and `handle`
 
-use crate::*;
+use crate::args::*;
+use crate::handle::*;
+use crate::status::{eapf_status_t, eapf_status_t::*, guard, Res};
+use crate::{Prec, EAPF_DOF};
+use core::ffi::c_void;
 use eapf_core::gen3::gen3;
 use eapf_core::kinematics::{ee_jacobian, forward_kinematics, point_jacobian};
-use eapf_core::{ArmData, ArmModel, JointDh, JointLimits, LinkInertia, Pose};
-use nalgebra::Matrix3;
+use eapf_core::{ArmData, ArmModel, JointDh, JointLimits, LinkInertia, Payload, Pose, Real};
+use nalgebra::{Matrix3, SVector, Vector3};
+
+/// Largest link mass `eapf_model_init` accepts, kg. A bound against unit
+/// mistakes and overflow, far above any arm's link (the heaviest industrial
+/// arms' links weigh about a tonne); not a property of the Gen3.
+pub const EAPF_MAX_LINK_MASS: f64 = 1.0e4;
+/// Largest length `eapf_model_init` accepts, m: DH `a` and `d`, centres of
+/// mass, base and tool translations, and radii of gyration (every principal
+/// moment of a link ≤ mass × this²). Twenty times the reach of the largest
+/// industrial arms (about 5 m); in `float` it still resolves 10 µm.
+pub const EAPF_MAX_LENGTH: f64 = 100.0;
+/// Largest DH angle (`alpha`, `theta_offset`) magnitude, rad: one turn
+/// (2π) either way expresses every angle.
+#[allow(clippy::approx_constant)] // a literal, so that cbindgen writes it into the header
+pub const EAPF_MAX_DH_ANGLE: f64 = 6.283185307179586;
+const _: () = assert!(EAPF_MAX_DH_ANGLE == core::f64::consts::TAU);
+/// Largest gravitational acceleration magnitude, m/s²: about 10 g, beyond
+/// every planetary surface (Jupiter's cloud tops: 24.8 m/s²).
+pub const EAPF_MAX_GRAVITY: f64 = 100.0;
 
 /// Parameters of a 7-joint modified-DH arm (plain data; fill it from
 /// `eapf_arm_params_gen3` and edit, or from scratch).
@@ -13,32 +35,41 @@ use nalgebra::Matrix3;
 /// Link `i` is placed relative to link `i-1` by
 /// `T_i = Rx(alpha) Dx(a) Rz(q_i + theta_offset) Dz(d)`; the end effector is
 /// `base · T_1 ⋯ T_7 · tool`. Continuous joints have `lower = -INFINITY`,
-/// `upper = +INFINITY`.
+/// `upper = +INFINITY`. `eapf_model_init` checks for NaN/infinity in every
+/// field first, then each field's range in this order; the bounds are
+/// `EAPF_MAX_LINK_MASS`, `EAPF_MAX_LENGTH`, `EAPF_MAX_DH_ANGLE` and
+/// `EAPF_MAX_GRAVITY`.
 #[repr(C)]
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EapfArmParams<T> {
-    /// Per joint `{alpha (rad), a (m), theta_offset (rad), d (m)}`.
+    /// Per joint `{alpha (rad), a (m), theta_offset (rad), d (m)}`; angles
+    /// within ±`EAPF_MAX_DH_ANGLE`, lengths within ±`EAPF_MAX_LENGTH`.
     pub dh: [[T; 4]; EAPF_DOF],
-    /// Link masses, kg (≥ 0).
+    /// Link masses, kg, in (0, `EAPF_MAX_LINK_MASS`] (`EAPF_ERR_MASS`).
     pub mass: [T; EAPF_DOF],
-    /// Centre of mass of each link in its DH frame, m.
+    /// Centre of mass of each link in its DH frame, m (norm ≤ `EAPF_MAX_LENGTH`).
     pub com: [[T; 3]; EAPF_DOF],
     /// Inertia tensor of each link about its centre of mass, axes of its DH
-    /// frame, kg·m², 3×3 row-major (symmetric positive definite).
+    /// frame, kg·m², 3×3 row-major: symmetric positive definite, satisfying
+    /// the triangle inequality, each diagonal entry ≤ mass ×
+    /// `EAPF_MAX_LENGTH`² (`EAPF_ERR_INERTIA`).
     pub inertia: [[T; 9]; EAPF_DOF],
-    /// Lower position limits, rad.
+    /// Lower position limits, rad (may be `-INFINITY`).
     pub lower: [T; EAPF_DOF],
-    /// Upper position limits, rad (> lower).
+    /// Upper position limits, rad (> lower; may be `+INFINITY`).
     pub upper: [T; EAPF_DOF],
     /// Velocity limits (symmetric), rad/s (> 0).
     pub velocity: [T; EAPF_DOF],
     /// Torque limits (symmetric), N·m (> 0).
     pub effort: [T; EAPF_DOF],
-    /// DH frame 0 in the base frame, 4×4 homogeneous, row-major.
+    /// DH frame 0 in the base frame, 4×4 homogeneous, row-major: a rotation
+    /// (orthonormal, det +1, to 1e-4), a translation within
+    /// `EAPF_MAX_LENGTH`, last row exactly `0 0 0 1`.
     pub base: [T; 16],
-    /// End effector in DH frame 7, 4×4 homogeneous, row-major.
+    /// End effector in DH frame 7, 4×4 homogeneous, row-major (as `base`).
     pub tool: [T; 16],
-    /// Gravitational acceleration in the base frame, m/s² (Gen3: 0, 0, −9.81).
+    /// Gravitational acceleration in the base frame, m/s² (norm ≤
+    /// `EAPF_MAX_GRAVITY`; the Gen3 preset: 0, 0, −9.81).
     pub gravity: [T; 3],
 }
 /// Arm parameters in `double`.
@@ -46,39 +77,48 @@ pub type eapf_arm_params_t = EapfArmParams<f64>;
 /// Arm parameters in `float`.
 pub type eapf_arm_params_f32_t = EapfArmParams<f32>;
 
-/// An arm model with its kinematics/dynamics workspace (opaque). Calls that
-/// compute write into the workspace, so they take a non-const handle; results
-/// for the same `q` are cached (bitwise).
-// `repr(C)` with the header first (every handle's type tag at offset 0),
-// spelled through `cfg_attr` so that cbindgen keeps the type opaque.
-#[cfg_attr(not(any()), repr(C))]
-pub struct EapfModel<T: Prec> {
-    header: Header,
-    pub(crate) model: ArmModel<T, EAPF_DOF>,
-    pub(crate) data: ArmData<T, EAPF_DOF>,
+/// A payload rigidly carried by the end effector (`eapf_model_add_payload`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EapfPayload<T> {
+    /// Mass, kg, in [0, `EAPF_MAX_LINK_MASS`] (`EAPF_ERR_MASS`).
+    pub mass: T,
+    /// Centre of mass in the end-effector frame, m (norm ≤ `EAPF_MAX_LENGTH`).
+    pub com: [T; 3],
+    /// Inertia about the centre of mass, end-effector axes, kg·m², 3×3
+    /// row-major: all zero (a point mass) or symmetric positive definite,
+    /// satisfying the triangle inequality, each diagonal entry ≤ mass ×
+    /// `EAPF_MAX_LENGTH`² (`EAPF_ERR_INERTIA`).
+    pub inertia: [T; 9],
 }
-impl_handle!(EapfModel, 0xEA9F_0100);
+/// Payload, `double`.
+pub type eapf_payload_t = EapfPayload<f64>;
+/// Payload, `float`.
+pub type eapf_payload_f32_t = EapfPayload<f32>;
+
+/// An arm model with its own kinematics and dynamics workspace (opaque).
+/// Calls that compute write into the workspace, so they take a non-const
+/// handle; results for the same `q` are cached (bitwise).
+pub struct EapfModel<T> {
+    _opaque: [u8; 0],
+    _marker: core::marker::PhantomData<(*mut T, core::marker::PhantomPinned)>,
+}
+impl_handle!(EapfModel => ModelState, 0xEA9F_0100);
 /// Model handle, `double`.
 pub type eapf_model_t = EapfModel<f64>;
 /// Model handle, `float`.
 pub type eapf_model_f32_t = EapfModel<f32>;
 
+/// What a model handle holds.
+pub(crate) struct ModelState<T: Real> {
+    pub(crate) model: ArmModel<T, EAPF_DOF>,
+    pub(crate) data: ArmData<T, EAPF_DOF>,
+}
+
 /// A 3×3 matrix from 9 row-major values (no slice-length panic path).
 pub(crate) fn matrix3<T: Real>(a: &[T; 9]) -> Matrix3<T> {
     let [a0, a1, a2, a3, a4, a5, a6, a7, a8] = *a;
     Matrix3::new(a0, a1, a2, a3, a4, a5, a6, a7, a8)
-}
-
-fn pose_from16<T: Real>(a: &[T; 16]) -> Res<Pose<T>> {
-    let z = T::zero();
-    let last = [a[12], a[13], a[14], a[15]];
-    if last != [z, z, z, T::one()] {
-        return Err(eapf_status_t::EAPF_ERR_OUT_OF_RANGE);
-    }
-    Ok(Pose {
-        rot: Matrix3::new(a[0], a[1], a[2], a[4], a[5], a[6], a[8], a[9], a[10]),
-        pos: Vector3::new(a[3], a[7], a[11]),
-    })
 }
 
 fn params_of<T: Real>(m: &ArmModel<T, EAPF_DOF>) -> EapfArmParams<T> {
@@ -113,16 +153,118 @@ fn params_of<T: Real>(m: &ArmModel<T, EAPF_DOF>) -> EapfArmParams<T> {
     p
 }
 
-fn model_of<T: Real>(p: &EapfArmParams<T>) -> Res<ArmModel<T, EAPF_DOF>> {
-    // Position limits may be ±inf; everything else is checked by ArmModel::new.
+// ------------------------------------------------------------- validation
+
+fn within<T: Real>(x: T, bound: f64) -> bool {
+    x.abs() <= T::lit(bound)
+}
+
+fn norm3<T: Real>(v: &[T; 3]) -> T {
+    Vector3::from(*v).norm()
+}
+
+/// A link inertia about its centre of mass: symmetric (to 1e-6 relative),
+/// positive definite (Cholesky), triangle inequality on the diagonal (a
+/// necessary condition for a rigid body), each diagonal entry ≤ m·L².
+fn inertia_ok<T: Real>(mass: T, a: &[T; 9]) -> bool {
+    let m = matrix3(a);
+    let scale = m.abs().max().max(T::lit(1e-12));
+    let tol = scale * T::lit(1e-6);
+    let symmetric = (m - m.transpose()).abs().max() <= tol;
+    let (x, y, z) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
+    let triangle = x + y + tol >= z && y + z + tol >= x && x + z + tol >= y;
+    let bound = mass * T::lit(EAPF_MAX_LENGTH * EAPF_MAX_LENGTH);
+    symmetric
+        && triangle
+        && x <= bound
+        && y <= bound
+        && z <= bound
+        && nalgebra::Cholesky::new(m).is_some()
+}
+
+/// A homogeneous transform: last row `0 0 0 1`, a rotation (orthonormal,
+/// det +1, to 1e-4 as in `eapf_core::ArmModel::new`), a bounded translation.
+fn transform_ok<T: Real>(a: &[T; 16]) -> bool {
+    let (z, one) = (T::zero(), T::one());
+    let last = [a[12], a[13], a[14], a[15]] == [z, z, z, one];
+    let r = Matrix3::new(a[0], a[1], a[2], a[4], a[5], a[6], a[8], a[9], a[10]);
+    let tol = T::lit(1e-4);
+    let orthonormal = (r.transpose() * r - Matrix3::identity()).abs().max() <= tol
+        && (r.determinant() - one).abs() <= tol;
+    last && orthonormal && norm3(&[a[3], a[7], a[11]]) <= T::lit(EAPF_MAX_LENGTH)
+}
+
+fn check(ok: bool, status: eapf_status_t) -> Res<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(status)
+    }
+}
+
+/// Validates the parameters: NaN/infinity anywhere first (position limits
+/// may be ±infinity), then each field's range in declaration order, so that
+/// the first bad field gives the status.
+fn validate<T: Real>(p: &EapfArmParams<T>) -> Res<()> {
     let nan = |x: &T| x.partial_cmp(x).is_none();
-    if p.lower.iter().any(nan) || p.upper.iter().any(nan) {
-        return Err(eapf_status_t::EAPF_ERR_NON_FINITE);
+    all_finite(p.dh.as_flattened())?;
+    all_finite(&p.mass)?;
+    all_finite(p.com.as_flattened())?;
+    all_finite(p.inertia.as_flattened())?;
+    check(
+        !p.lower.iter().chain(p.upper.iter()).any(nan),
+        EAPF_ERR_NON_FINITE,
+    )?;
+    all_finite(&p.velocity)?;
+    all_finite(&p.effort)?;
+    all_finite(&p.base)?;
+    all_finite(&p.tool)?;
+    all_finite(&p.gravity)?;
+    for [alpha, a, theta, d] in &p.dh {
+        check(
+            within(*alpha, EAPF_MAX_DH_ANGLE)
+                && within(*theta, EAPF_MAX_DH_ANGLE)
+                && within(*a, EAPF_MAX_LENGTH)
+                && within(*d, EAPF_MAX_LENGTH),
+            EAPF_ERR_OUT_OF_RANGE,
+        )?;
     }
-    let base_ok = p.base.iter().chain(p.tool.iter()).all(|x| x.finite());
-    if !base_ok {
-        return Err(eapf_status_t::EAPF_ERR_NON_FINITE);
+    for m in &p.mass {
+        check(
+            *m > T::zero() && *m <= T::lit(EAPF_MAX_LINK_MASS),
+            EAPF_ERR_MASS,
+        )?;
     }
+    for c in &p.com {
+        check(norm3(c) <= T::lit(EAPF_MAX_LENGTH), EAPF_ERR_OUT_OF_RANGE)?;
+    }
+    for (m, i) in p.mass.iter().zip(p.inertia.iter()) {
+        check(inertia_ok(*m, i), EAPF_ERR_INERTIA)?;
+    }
+    for (lo, up) in p.lower.iter().zip(p.upper.iter()) {
+        check(lo < up, EAPF_ERR_OUT_OF_RANGE)?;
+    }
+    for limit in [&p.velocity, &p.effort] {
+        check(limit.iter().all(|x| *x > T::zero()), EAPF_ERR_OUT_OF_RANGE)?;
+    }
+    for t in [&p.base, &p.tool] {
+        check(transform_ok(t), EAPF_ERR_OUT_OF_RANGE)?;
+    }
+    check(
+        norm3(&p.gravity) <= T::lit(EAPF_MAX_GRAVITY),
+        EAPF_ERR_OUT_OF_RANGE,
+    )
+}
+
+fn pose_of<T: Real>(a: &[T; 16]) -> Pose<T> {
+    Pose {
+        rot: Matrix3::new(a[0], a[1], a[2], a[4], a[5], a[6], a[8], a[9], a[10]),
+        pos: Vector3::new(a[3], a[7], a[11]),
+    }
+}
+
+fn model_of<T: Real>(p: &EapfArmParams<T>) -> Res<ArmModel<T, EAPF_DOF>> {
+    validate(p)?;
     // Zipped iterators, not indexing: no bounds-check panic path (firmware check).
     let z = T::zero();
     let mut dh = [JointDh {
@@ -176,27 +318,29 @@ fn model_of<T: Real>(p: &EapfArmParams<T>) -> Res<ArmModel<T, EAPF_DOF>> {
             effort: *e,
         };
     }
+    // The core validates again (a backstop: everything it checks was checked above).
     Ok(ArmModel::new(
         dh,
         links,
         limits,
-        pose_from16(&p.base)?,
-        pose_from16(&p.tool)?,
+        pose_of(&p.base),
+        pose_of(&p.tool),
         Vector3::from(p.gravity),
     )?)
 }
 
-pub(crate) fn make<T: Prec>(model: ArmModel<T, EAPF_DOF>) -> EapfModel<T> {
-    EapfModel {
-        header: Header::new(0),
+pub(crate) fn state_of<T: Prec>(model: ArmModel<T, EAPF_DOF>) -> ModelState<T> {
+    ModelState {
         model,
         data: ArmData::new(),
     }
 }
 
-pub(crate) fn make_from<T: Prec>(params: *const EapfArmParams<T>) -> Res<EapfModel<T>> {
-    Ok(make(model_of(read_struct(params)?)?))
+pub(crate) fn make_from<T: Prec>(params: *const EapfArmParams<T>) -> Res<ModelState<T>> {
+    Ok(state_of(model_of(&read_struct(params)?)?))
 }
+
+// ------------------------------------------------------------- implementations
 
 pub(crate) fn arm_params_gen3<T: Prec>(out: *mut EapfArmParams<T>) -> eapf_status_t {
     guard(|| {
@@ -216,7 +360,7 @@ pub(crate) fn model_params<T: Prec>(
     })
 }
 
-pub(crate) fn fk<T: Prec>(
+pub(crate) fn ee_pose<T: Prec>(
     m: *mut EapfModel<T>,
     q: *const T,
     q_len: usize,
@@ -228,8 +372,7 @@ pub(crate) fn fk<T: Prec>(
         let q = read_q(q, q_len)?;
         let out = Out::<T, 16>::new(pose, pose_len)?;
         let p = forward_kinematics(&m.model, &mut m.data, &q)?;
-        out.put(&pose16(p))?;
-        Ok(())
+        out.put(pose16(p))
     })
 }
 
@@ -249,8 +392,7 @@ pub(crate) fn link_poses<T: Prec>(
         for (chunk, p) in a.chunks_exact_mut(16).zip(m.data.link_poses().iter()) {
             chunk.copy_from_slice(&pose16(p));
         }
-        out.put(&a)?;
-        Ok(())
+        out.put(a)
     })
 }
 
@@ -266,8 +408,7 @@ pub(crate) fn jacobian<T: Prec>(
         let q = read_q(q, q_len)?;
         let out = Out::<T, { 6 * EAPF_DOF }>::new(jac, jac_len)?;
         let j = ee_jacobian(&m.model, &mut m.data, &q)?;
-        out.put(&row_major::<T, 6, EAPF_DOF, { 6 * EAPF_DOF }>(&j))?;
-        Ok(())
+        out.put(row_major::<T, 6, EAPF_DOF, { 6 * EAPF_DOF }>(&j))
     })
 }
 
@@ -286,14 +427,18 @@ pub(crate) fn point_jac<T: Prec>(
     guard(|| {
         let m = handle(m)?;
         let q = read_q(q, q_len)?;
+        if link >= EAPF_DOF {
+            return Err(EAPF_ERR_OUT_OF_RANGE);
+        }
         let p = read_v3(point, point_len)?;
         let pos_out = out_opt::<T, 3>(position, position_len)?;
         let jac_out = Out::<T, { 3 * EAPF_DOF }>::new(jac, jac_len)?;
         let (pw, j) = point_jacobian(&m.model, &mut m.data, &q, link, &p)?;
-        if let Some(o) = pos_out {
-            o.put(&pw.into())?;
-        }
-        jac_out.put(&row_major::<T, 3, EAPF_DOF, { 3 * EAPF_DOF }>(&j))?;
+        // Both results validated before either is written.
+        let pos = ready_opt(pos_out, pw.into())?;
+        let jac = jac_out.ready(row_major::<T, 3, EAPF_DOF, { 3 * EAPF_DOF }>(&j))?;
+        write_opt(pos);
+        jac.write();
         Ok(())
     })
 }
@@ -310,8 +455,9 @@ pub(crate) fn mass_matrix<T: Prec>(
         let q = read_q(q, q_len)?;
         let out = Out::<T, { EAPF_DOF * EAPF_DOF }>::new(mm, mm_len)?;
         let mat = eapf_core::mass_matrix(&m.model, &mut m.data, &q)?;
-        out.put(&row_major::<T, EAPF_DOF, EAPF_DOF, { EAPF_DOF * EAPF_DOF }>(&mat))?;
-        Ok(())
+        out.put(row_major::<T, EAPF_DOF, EAPF_DOF, { EAPF_DOF * EAPF_DOF }>(
+            &mat,
+        ))
     })
 }
 
@@ -321,12 +467,12 @@ pub(crate) enum DynKind {
     Nle,
     Gravity,
     Coriolis,
-    Rnea,
+    Inverse,
     Forward,
 }
 
 /// `out = f(q, qd, x)` for the joint-vector dynamics functions (`qd`/`x`
-/// unused by some: then they are not read and may be NULL).
+/// unused by some: then they are not read).
 pub(crate) fn dyn_vec<T: Prec>(
     kind: DynKind,
     m: *mut EapfModel<T>,
@@ -347,7 +493,7 @@ pub(crate) fn dyn_vec<T: Prec>(
             _ => read_q(qd, qd_len)?,
         };
         let x = match kind {
-            DynKind::Rnea | DynKind::Forward => read_q(x, x_len)?,
+            DynKind::Inverse | DynKind::Forward => read_q(x, x_len)?,
             _ => SVector::zeros(),
         };
         let o = Out::<T, EAPF_DOF>::new(out, out_len)?;
@@ -356,11 +502,10 @@ pub(crate) fn dyn_vec<T: Prec>(
             DynKind::Nle => eapf_core::nonlinear_effects(model, data, &q, &qd)?,
             DynKind::Gravity => eapf_core::gravity_torque(model, data, &q)?,
             DynKind::Coriolis => eapf_core::coriolis_torque(model, data, &q, &qd)?,
-            DynKind::Rnea => eapf_core::rnea(model, data, &q, &qd, &x)?,
+            DynKind::Inverse => eapf_core::rnea(model, data, &q, &qd, &x)?,
             DynKind::Forward => eapf_core::forward_dynamics(model, data, &q, &qd, &x)?,
         };
-        o.put(&v.into())?;
-        Ok(())
+        o.put(v.into())
     })
 }
 
@@ -387,15 +532,48 @@ pub(crate) fn energy_value<T: Prec>(
         } else {
             eapf_core::potential_energy(&m.model, &mut m.data, &q)?
         };
-        o.put(finite(e).map_err(|_| eapf_status_t::EAPF_ERR_NUMERICAL)?);
+        finite_result(&[e])?;
+        o.put(e);
+        Ok(())
+    })
+}
+
+/// Validates a C payload (NaN/infinity first, then mass, centre, inertia, as
+/// `eapf_model_init` does for links) and adds it to the model's last link.
+pub(crate) fn add_payload<T: Prec>(
+    m: *mut EapfModel<T>,
+    payload: *const EapfPayload<T>,
+) -> eapf_status_t {
+    guard(|| {
+        let state = handle(m)?;
+        let p = read_struct(payload)?;
+        all_finite(&[p.mass])?;
+        all_finite(&p.com)?;
+        all_finite(&p.inertia)?;
+        check(
+            p.mass >= T::zero() && p.mass <= T::lit(EAPF_MAX_LINK_MASS),
+            EAPF_ERR_MASS,
+        )?;
+        check(
+            norm3(&p.com) <= T::lit(EAPF_MAX_LENGTH),
+            EAPF_ERR_OUT_OF_RANGE,
+        )?;
+        let zero = p.inertia.iter().all(|x| *x == T::zero());
+        check(zero || inertia_ok(p.mass, &p.inertia), EAPF_ERR_INERTIA)?;
+        let payload = Payload {
+            mass: p.mass,
+            com: Vector3::from(p.com),
+            inertia: matrix3(&p.inertia),
+        };
+        // A new state: the cached results of the old model are dropped.
+        *state = state_of(state.model.with_payload(&payload)?);
         Ok(())
     })
 }
 
 // ===================================================================== exports (double)
-// The `float` twins are generated from this section by `scripts/ffi_gen_f32.py`
-// into `src/model_f32.rs`.
-// BEGIN EXPORTS
+// Every `#[no_mangle]` function below has a `float` twin in `src/float/model.rs`,
+// generated by `ffi/gen`.
 
 /// Storage a model handle needs: `*size` bytes aligned to `*align`.
 #[no_mangle]
@@ -420,18 +598,15 @@ pub unsafe extern "C" fn eapf_model_init_gen3(
     storage_size: usize,
     model: *mut *mut eapf_model_t,
 ) -> eapf_status_t {
-    guard(|| {
-        init_in(storage, storage_size, model, || {
-            Ok(make(eapf_core::gen3::gen3()))
-        })
-    })
+    guard(|| init_in(storage, storage_size, model, || Ok(state_of(gen3()))))
 }
 
-/// Builds and validates a model from `params` in caller storage. Errors:
-/// `EAPF_ERR_NON_FINITE` (NaN anywhere, infinity outside the position
-/// limits), `EAPF_ERR_NEGATIVE_MASS`, `EAPF_ERR_INERTIA`,
-/// `EAPF_ERR_OUT_OF_RANGE` (non-rotation in base/tool, last row not
-/// `0 0 0 1`, lower ≥ upper, velocity or effort limit ≤ 0).
+/// Builds a model from `params` in caller storage, validated field by field
+/// (see `eapf_arm_params_t`): `EAPF_ERR_NON_FINITE` (NaN anywhere, infinity
+/// outside the position limits), `EAPF_ERR_MASS`, `EAPF_ERR_INERTIA`,
+/// `EAPF_ERR_OUT_OF_RANGE` (a length, angle or gravity beyond its bound, a
+/// transform that is not a rotation plus translation, lower ≥ upper, a
+/// velocity or effort limit ≤ 0).
 #[no_mangle]
 pub unsafe extern "C" fn eapf_model_init(
     storage: *mut c_void,
@@ -449,11 +624,27 @@ pub unsafe extern "C" fn eapf_model_deinit(model: *mut eapf_model_t) -> eapf_sta
     guard(|| deinit(model))
 }
 
+/// Adds `payload` (mass, centre of mass and inertia in the end-effector frame)
+/// to the model's last link: its inertial parameters become those of the
+/// combined rigid body. Cumulative (two calls add two payloads); build the
+/// model again to remove it. Checks as `eapf_model_init` does for links:
+/// `EAPF_ERR_NON_FINITE`, `EAPF_ERR_MASS` (negative or beyond
+/// `EAPF_MAX_LINK_MASS`), `EAPF_ERR_OUT_OF_RANGE` (centre beyond
+/// `EAPF_MAX_LENGTH`), `EAPF_ERR_INERTIA` (neither zero nor a rigid body's,
+/// or inertia without mass); on error the model is unchanged.
+#[no_mangle]
+pub unsafe extern "C" fn eapf_model_add_payload(
+    model: *mut eapf_model_t,
+    payload: *const eapf_payload_t,
+) -> eapf_status_t {
+    add_payload(model, payload)
+}
+
 /// Heap version of `eapf_model_init_gen3` (std builds only); free with `eapf_model_free`.
 #[cfg(feature = "std")]
 #[no_mangle]
 pub unsafe extern "C" fn eapf_model_new_gen3(model: *mut *mut eapf_model_t) -> eapf_status_t {
-    guard(|| new_boxed(model, || Ok(make(eapf_core::gen3::gen3()))))
+    guard(|| new_boxed(model, || Ok(state_of(gen3()))))
 }
 
 /// Heap version of `eapf_model_init` (std builds only); free with `eapf_model_free`.
@@ -466,7 +657,8 @@ pub unsafe extern "C" fn eapf_model_new(
     guard(|| new_boxed(model, || make_from(params)))
 }
 
-/// Frees a handle made by `eapf_model_new*` (std builds only).
+/// Frees a handle made by `eapf_model_new*` (std builds only); the pointer
+/// is then dangling (see "Handles" at the top).
 /// `EAPF_ERR_INVALID_STATE` for a handle in caller storage.
 #[cfg(feature = "std")]
 #[no_mangle]
@@ -484,23 +676,23 @@ pub unsafe extern "C" fn eapf_model_params(
     model_params(model, params)
 }
 
-/// Forward kinematics: end-effector pose in the base frame for joint angles
-/// `q` (rad, 7), as a 4×4 homogeneous transform, row-major (`pose_len` 16).
+/// Forward kinematics: the end-effector pose in the base frame for joint
+/// angles `q` (rad, 7), a 4×4 homogeneous transform, row-major (`pose_len` 16).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_fk(
+pub unsafe extern "C" fn eapf_model_ee_pose(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
     pose: *mut f64,
     pose_len: usize,
 ) -> eapf_status_t {
-    fk(model, q, q_len, pose, pose_len)
+    ee_pose(model, q, q_len, pose, pose_len)
 }
 
-/// World (base-frame) poses of the 7 link DH frames for `q`: 7 row-major 4×4
+/// Base-frame poses of the 7 link DH frames for `q`: 7 row-major 4×4
 /// transforms one after the other (`poses_len` 112); link `i` is DH frame `i+1`.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_link_poses(
+pub unsafe extern "C" fn eapf_model_link_poses(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -514,7 +706,7 @@ pub unsafe extern "C" fn eapf_link_poses(
 /// rows `vx vy vz wx wy wz` (linear velocity of the end-effector origin in
 /// m/s, then angular velocity in rad/s, base-frame axes) per unit `q̇`.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_ee_jacobian(
+pub unsafe extern "C" fn eapf_model_ee_jacobian(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -529,7 +721,7 @@ pub unsafe extern "C" fn eapf_ee_jacobian(
 /// that link; columns of later joints are zero. `position` (3, optional: NULL
 /// skips it) receives the point's base-frame position, m.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_point_jacobian(
+pub unsafe extern "C" fn eapf_model_point_jacobian(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -558,7 +750,7 @@ pub unsafe extern "C" fn eapf_point_jacobian(
 /// Joint-space mass matrix `M(q)`, kg·m², 7×7 (`mass_len` 49; symmetric, so
 /// row- and column-major agree).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_mass_matrix(
+pub unsafe extern "C" fn eapf_model_mass_matrix(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -570,7 +762,7 @@ pub unsafe extern "C" fn eapf_mass_matrix(
 
 /// Nonlinear effects `C(q, q̇) q̇ + G(q)`, N·m (7), for `q` (rad) and `qd` (rad/s).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_nonlinear_effects(
+pub unsafe extern "C" fn eapf_model_nonlinear_effects(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -595,7 +787,7 @@ pub unsafe extern "C" fn eapf_nonlinear_effects(
 
 /// Gravity torque `G(q)`, N·m (7).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_gravity_torque(
+pub unsafe extern "C" fn eapf_model_gravity_torque(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -618,7 +810,7 @@ pub unsafe extern "C" fn eapf_gravity_torque(
 
 /// Coriolis and centrifugal torque `C(q, q̇) q̇` (gravity excluded), N·m (7).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_coriolis_torque(
+pub unsafe extern "C" fn eapf_model_coriolis_torque(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -641,10 +833,10 @@ pub unsafe extern "C" fn eapf_coriolis_torque(
     )
 }
 
-/// Inverse dynamics by recursive Newton–Euler: `τ = M q̈ + C q̇ + G`, N·m (7),
-/// for `q` (rad), `qd` (rad/s), `qdd` (rad/s²).
+/// Inverse dynamics by recursive Newton–Euler (RNEA): `τ = M q̈ + C q̇ + G`,
+/// N·m (7), for `q` (rad), `qd` (rad/s), `qdd` (rad/s²).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_rnea(
+pub unsafe extern "C" fn eapf_model_inverse_dynamics(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -656,7 +848,7 @@ pub unsafe extern "C" fn eapf_rnea(
     tau_len: usize,
 ) -> eapf_status_t {
     dyn_vec(
-        DynKind::Rnea,
+        DynKind::Inverse,
         model,
         q,
         q_len,
@@ -672,7 +864,7 @@ pub unsafe extern "C" fn eapf_rnea(
 /// Forward dynamics `q̈ = M⁻¹ (τ − C q̇ − G)`, rad/s² (7), for `q` (rad), `qd`
 /// (rad/s) and joint torques `tau` (N·m).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_forward_dynamics(
+pub unsafe extern "C" fn eapf_model_forward_dynamics(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -699,7 +891,7 @@ pub unsafe extern "C" fn eapf_forward_dynamics(
 
 /// Kinetic energy `½ q̇ᵀ M q̇`, J.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_kinetic_energy(
+pub unsafe extern "C" fn eapf_model_kinetic_energy(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -713,7 +905,7 @@ pub unsafe extern "C" fn eapf_kinetic_energy(
 /// Potential energy in the model's gravity field, J (`−Σ mᵢ gᵀ cᵢ`, zero
 /// with the centres of mass at the base origin).
 #[no_mangle]
-pub unsafe extern "C" fn eapf_potential_energy(
+pub unsafe extern "C" fn eapf_model_potential_energy(
     model: *mut eapf_model_t,
     q: *const f64,
     q_len: usize,
@@ -721,4 +913,3 @@ pub unsafe extern "C" fn eapf_potential_energy(
 ) -> eapf_status_t {
     energy_value(false, model, q, q_len, core::ptr::null(), 0, energy)
 }
-// END EXPORTS

@@ -1,11 +1,19 @@
 //! Obstacle scenes, the arm's collision capsules and whole-arm clearance.
-#![allow(unsafe_code)] // `#[no_mangle]` exports; pointer access is in the crate root helpers
+#![allow(unsafe_code)] // `#[no_mangle]` exports; pointer access is in `args` and `handle`
 
-use crate::model::EapfModel;
-use crate::*;
-use eapf_core::collision::{gen3_capsules, ArmCapsules, Attachment, CollisionData, LinkCapsule};
+use crate::args::*;
+use crate::code::{c_enum, Code};
+use crate::handle::*;
+use crate::model::{eapf_model_t, EapfModel};
+use crate::status::{eapf_status_t, eapf_status_t::*, guard, Res};
+use crate::{Prec, EAPF_DOF};
+use core::ffi::c_void;
+use eapf_core::collision::{
+    gen3_capsules, gen3_mounting_table, ArmCapsules, Attachment, CollisionData, LinkCapsule,
+};
 use eapf_core::geometry::{Obstacle, Shape};
-use nalgebra::Matrix3;
+use eapf_core::{ArmData, Real};
+use nalgebra::{Matrix3, Vector3};
 
 /// Most obstacles a scene holds (the planner's capacity).
 pub const EAPF_MAX_OBSTACLES: usize = 16;
@@ -13,24 +21,44 @@ pub const EAPF_MAX_OBSTACLES: usize = 16;
 pub const EAPF_MAX_CAPSULES: usize = 16;
 const _: () = assert!(EAPF_MAX_OBSTACLES == eapf_core::planner::MAX_OBSTACLES);
 
-/// Obstacle kind: ball (`centre`, `radius`).
-pub const EAPF_SHAPE_SPHERE: u32 = 0;
-/// Obstacle kind: finite cylinder (`centre`, `axis` of any non-zero length,
-/// `radius`, `half_height` along the axis). The paper's cylinder is centred
-/// at its position, axis +z, spanning z ± h/2.
-pub const EAPF_SHAPE_CYLINDER: u32 = 1;
-/// Obstacle kind: oriented box (`centre`, `rotation` whose columns are the box
-/// axes, `half_extents`).
-pub const EAPF_SHAPE_BOX: u32 = 2;
-/// Obstacle kind: capsule (segment `centre`–`axis` used as endpoints a–b, `radius`).
-pub const EAPF_SHAPE_CAPSULE: u32 = 3;
+/// `link` of `eapf_scene_add_capsule` for a capsule fixed to the base.
+pub const EAPF_LINK_BASE: i32 = -1;
+
+/// Obstacle shapes (`eapf_obstacle_t.shape`).
+#[repr(u32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum eapf_shape_t {
+    /// Ball (`centre`, `radius`).
+    EAPF_SHAPE_SPHERE = 0,
+    /// Finite cylinder (`centre`, `axis` of any non-zero length, `radius`,
+    /// `half_height` along the axis). The paper's cylinder is centred at its
+    /// position, axis +z, spanning z ± h/2.
+    EAPF_SHAPE_CYLINDER = 1,
+    /// Oriented box (`centre`, `rotation` whose columns are the box axes,
+    /// `half_extents`).
+    EAPF_SHAPE_BOX = 2,
+    /// Capsule (segment `centre`–`axis` used as endpoints a–b, `radius`).
+    EAPF_SHAPE_CAPSULE = 3,
+    /// Half-space (`centre`: a point of its boundary plane, `axis`: the
+    /// outward normal, any non-zero length): the solid is the side opposite
+    /// the normal, e.g. a table top at z = 0 is `centre` (0, 0, 0), `axis`
+    /// (0, 0, 1).
+    EAPF_SHAPE_HALF_SPACE = 4,
+}
+c_enum!(eapf_shape_t {
+    EAPF_SHAPE_SPHERE,
+    EAPF_SHAPE_CYLINDER,
+    EAPF_SHAPE_BOX,
+    EAPF_SHAPE_CAPSULE,
+    EAPF_SHAPE_HALF_SPACE,
+});
 
 /// One obstacle, base frame, m. Fields a kind does not use are not read.
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct EapfObstacle<T> {
-    /// `EAPF_SHAPE_*`.
-    pub kind: u32,
+    /// The shape; fields it does not use are not read.
+    pub shape: Code<eapf_shape_t>,
     /// Centre (sphere, cylinder, box) or first endpoint a (capsule), m.
     pub centre: [T; 3],
     /// Axis direction (cylinder; normalised by the library) or second
@@ -46,6 +74,11 @@ pub struct EapfObstacle<T> {
     pub rotation: [T; 9],
     /// Linear velocity, m/s (any kind; zero for a static obstacle).
     pub velocity: [T; 3],
+    /// Arm capsules exempt from this obstacle, bit `k` for capsule `k`
+    /// (0: none). For fixtures the arm is built onto: the Gen3 mounting
+    /// table (`eapf_scene_add_table`) exempts the base and shoulder capsules
+    /// (bits 0 and 1). Capsules from 32 on cannot be exempted.
+    pub exempt_capsules: u32,
 }
 /// Obstacle, `double`.
 pub type eapf_obstacle_t = EapfObstacle<f64>;
@@ -71,6 +104,13 @@ pub struct EapfClearance<T> {
     pub on_arm: [T; 3],
     /// Unit normal from the obstacle towards the arm.
     pub normal: [T; 3],
+    /// Minimum clearance over the scene's self-collision pairs, m
+    /// (+INFINITY without pairs; negative: overlap).
+    pub self_clearance: T,
+    /// The lower capsule of that pair, −1 when none.
+    pub self_capsule: i32,
+    /// The higher capsule of that pair, −1 when none.
+    pub self_other_capsule: i32,
 }
 /// Clearance report, `double`.
 pub type eapf_clearance_t = EapfClearance<f64>;
@@ -79,37 +119,38 @@ pub type eapf_clearance_f32_t = EapfClearance<f32>;
 
 /// Obstacles plus the arm's collision capsules (opaque), with their own
 /// workspace.
-// `repr(C)` with the header first (every handle's type tag at offset 0),
-// spelled through `cfg_attr` so that cbindgen keeps the type opaque.
-#[cfg_attr(not(any()), repr(C))]
-pub struct EapfScene<T: Prec> {
-    header: Header,
-    pub(crate) obstacles: heapless::Vec<Obstacle<T>, EAPF_MAX_OBSTACLES>,
-    pub(crate) capsules: ArmCapsules<T, EAPF_MAX_CAPSULES>,
-    cdata: CollisionData<T, EAPF_MAX_CAPSULES>,
-    data: ArmData<T, EAPF_DOF>,
+pub struct EapfScene<T> {
+    _opaque: [u8; 0],
+    _marker: core::marker::PhantomData<(*mut T, core::marker::PhantomPinned)>,
 }
-impl_handle!(EapfScene, 0xEA9F_0200);
+impl_handle!(EapfScene => SceneState, 0xEA9F_0200);
 /// Scene handle, `double`.
 pub type eapf_scene_t = EapfScene<f64>;
 /// Scene handle, `float`.
 pub type eapf_scene_f32_t = EapfScene<f32>;
 
-pub(crate) fn make_scene<T: Prec>(paper: bool) -> Res<EapfScene<T>> {
+/// What a scene handle holds.
+pub(crate) struct SceneState<T: Real> {
+    pub(crate) obstacles: heapless::Vec<Obstacle<T>, EAPF_MAX_OBSTACLES>,
+    pub(crate) capsules: ArmCapsules<T, EAPF_MAX_CAPSULES>,
+    cdata: CollisionData<T, EAPF_MAX_CAPSULES>,
+    data: ArmData<T, EAPF_DOF>,
+}
+
+pub(crate) fn make_scene<T: Prec>(paper: bool) -> Res<SceneState<T>> {
     let mut capsules = ArmCapsules::new();
-    for c in gen3_capsules::<T>().capsules() {
+    let gen3 = gen3_capsules::<T>();
+    for c in gen3.capsules() {
         capsules.push(*c)?;
     }
+    capsules.set_self_pairs(gen3.self_pairs().clone())?;
     let mut obstacles = heapless::Vec::new();
     if paper {
         for o in eapf_core::scene::paper_obstacles::<T>()? {
-            obstacles
-                .push(o)
-                .map_err(|_| eapf_status_t::EAPF_ERR_CAPACITY)?;
+            obstacles.push(o).map_err(|_| EAPF_ERR_CAPACITY)?;
         }
     }
-    Ok(EapfScene {
-        header: Header::new(0),
+    Ok(SceneState {
         obstacles,
         capsules,
         cdata: CollisionData::new(),
@@ -122,28 +163,31 @@ fn obstacle_of<T: Real>(d: &EapfObstacle<T>) -> Res<Obstacle<T>> {
         if a.iter().all(|x| x.finite()) {
             Ok(Vector3::from(a))
         } else {
-            Err(eapf_status_t::EAPF_ERR_NON_FINITE)
+            Err(EAPF_ERR_NON_FINITE)
         }
     };
+    let kind = d.shape.get()?;
     let centre = v(d.centre)?;
-    let shape = match d.kind {
-        EAPF_SHAPE_SPHERE => Shape::sphere(centre, d.radius)?,
-        EAPF_SHAPE_CYLINDER => Shape::cylinder(centre, v(d.axis)?, d.radius, d.half_height)?,
-        EAPF_SHAPE_BOX => Shape::cuboid(
+    let shape = match kind {
+        eapf_shape_t::EAPF_SHAPE_SPHERE => Shape::sphere(centre, d.radius)?,
+        eapf_shape_t::EAPF_SHAPE_CYLINDER => {
+            Shape::cylinder(centre, v(d.axis)?, d.radius, d.half_height)?
+        }
+        eapf_shape_t::EAPF_SHAPE_BOX => Shape::cuboid(
             centre,
             crate::model::matrix3(&d.rotation),
             v(d.half_extents)?,
         )?,
-        EAPF_SHAPE_CAPSULE => Shape::capsule(centre, v(d.axis)?, d.radius)?,
-        _ => return Err(eapf_status_t::EAPF_ERR_OUT_OF_RANGE),
+        eapf_shape_t::EAPF_SHAPE_CAPSULE => Shape::capsule(centre, v(d.axis)?, d.radius)?,
+        eapf_shape_t::EAPF_SHAPE_HALF_SPACE => Shape::half_space_through(centre, v(d.axis)?)?,
     };
-    Ok(Obstacle::new(shape, v(d.velocity)?)?)
+    Ok(Obstacle::new(shape, v(d.velocity)?)?.with_exempt_capsules(d.exempt_capsules))
 }
 
 fn desc_of<T: Real>(o: &Obstacle<T>) -> EapfObstacle<T> {
     let z = T::zero();
     let mut d = EapfObstacle {
-        kind: EAPF_SHAPE_SPHERE,
+        shape: Code::new(eapf_shape_t::EAPF_SHAPE_SPHERE),
         centre: [z; 3],
         axis: [z; 3],
         radius: z,
@@ -151,6 +195,7 @@ fn desc_of<T: Real>(o: &Obstacle<T>) -> EapfObstacle<T> {
         half_extents: [z; 3],
         rotation: row_major::<T, 3, 3, 9>(&Matrix3::identity()),
         velocity: (*o.velocity()).into(),
+        exempt_capsules: o.exempt_capsules(),
     };
     match o.shape() {
         Shape::Sphere(s) => {
@@ -158,30 +203,31 @@ fn desc_of<T: Real>(o: &Obstacle<T>) -> EapfObstacle<T> {
             d.radius = s.radius();
         }
         Shape::Cylinder(c) => {
-            d.kind = EAPF_SHAPE_CYLINDER;
+            d.shape = Code::new(eapf_shape_t::EAPF_SHAPE_CYLINDER);
             d.centre = (*c.centre()).into();
             d.axis = (*c.axis()).into();
             d.radius = c.radius();
             d.half_height = c.half_height();
         }
         Shape::Cuboid(b) => {
-            d.kind = EAPF_SHAPE_BOX;
+            d.shape = Code::new(eapf_shape_t::EAPF_SHAPE_BOX);
             d.centre = (*b.centre()).into();
             d.rotation = row_major::<T, 3, 3, 9>(b.rotation());
             d.half_extents = (*b.half_extents()).into();
         }
         Shape::Capsule(c) => {
-            d.kind = EAPF_SHAPE_CAPSULE;
+            d.shape = Code::new(eapf_shape_t::EAPF_SHAPE_CAPSULE);
             d.centre = (*c.a()).into();
             d.axis = (*c.b()).into();
             d.radius = c.radius();
         }
+        Shape::HalfSpace(h) => {
+            d.shape = Code::new(eapf_shape_t::EAPF_SHAPE_HALF_SPACE);
+            d.centre = (*h.normal() * h.offset()).into();
+            d.axis = (*h.normal()).into();
+        }
     }
     d
-}
-
-fn index32(i: usize) -> i32 {
-    i32::try_from(i).unwrap_or(-1)
 }
 
 pub(crate) fn add_obstacle<T: Prec>(
@@ -191,18 +237,44 @@ pub(crate) fn add_obstacle<T: Prec>(
 ) -> eapf_status_t {
     guard(|| {
         let s = handle(s)?;
-        let o = obstacle_of(read_struct(obstacle)?)?;
-        let idx = if index.is_null() {
-            None
-        } else {
-            Some(OutOne::new(index)?)
-        };
-        s.obstacles
-            .push(o)
-            .map_err(|_| eapf_status_t::EAPF_ERR_CAPACITY)?;
+        let o = obstacle_of(&read_struct(obstacle)?)?;
+        let idx = OutOne::optional(index)?;
+        s.obstacles.push(o).map_err(|_| EAPF_ERR_CAPACITY)?;
         if let Some(i) = idx {
             i.put(s.obstacles.len() - 1);
         }
+        Ok(())
+    })
+}
+
+pub(crate) fn add_table<T: Prec>(s: *mut EapfScene<T>, index: *mut usize) -> eapf_status_t {
+    guard(|| {
+        let s = handle(s)?;
+        let idx = OutOne::optional(index)?;
+        s.obstacles
+            .push(gen3_mounting_table())
+            .map_err(|_| EAPF_ERR_CAPACITY)?;
+        if let Some(i) = idx {
+            i.put(s.obstacles.len() - 1);
+        }
+        Ok(())
+    })
+}
+
+pub(crate) fn add_self_pair<T: Prec>(
+    s: *mut EapfScene<T>,
+    first: usize,
+    second: usize,
+) -> eapf_status_t {
+    guard(|| {
+        let s = handle(s)?;
+        let n = s.capsules.capsules().len();
+        if first >= n || second >= n {
+            return Err(EAPF_ERR_OUT_OF_RANGE);
+        }
+        let mut pairs = s.capsules.self_pairs().clone();
+        pairs.push(first, second)?;
+        s.capsules.set_self_pairs(pairs)?;
         Ok(())
     })
 }
@@ -214,11 +286,8 @@ pub(crate) fn set_obstacle<T: Prec>(
 ) -> eapf_status_t {
     guard(|| {
         let s = handle(s)?;
-        let o = obstacle_of(read_struct(obstacle)?)?;
-        let slot = s
-            .obstacles
-            .get_mut(index)
-            .ok_or(eapf_status_t::EAPF_ERR_OUT_OF_RANGE)?;
+        let o = obstacle_of(&read_struct(obstacle)?)?;
+        let slot = s.obstacles.get_mut(index).ok_or(EAPF_ERR_OUT_OF_RANGE)?;
         *slot = o;
         Ok(())
     })
@@ -232,10 +301,7 @@ pub(crate) fn get_obstacle<T: Prec>(
     guard(|| {
         let s = handle_ref(s)?;
         let out = OutOne::new(obstacle)?;
-        let o = s
-            .obstacles
-            .get(index)
-            .ok_or(eapf_status_t::EAPF_ERR_OUT_OF_RANGE)?;
+        let o = s.obstacles.get(index).ok_or(EAPF_ERR_OUT_OF_RANGE)?;
         out.put(desc_of(o));
         Ok(())
     })
@@ -294,9 +360,9 @@ pub(crate) fn add_capsule<T: Prec>(
     guard(|| {
         let s = handle(s)?;
         let attachment = match link {
-            -1 => Attachment::Base,
+            EAPF_LINK_BASE => Attachment::Base,
             l if (0..EAPF_DOF as i32).contains(&l) => Attachment::Link(l as usize),
-            _ => return Err(eapf_status_t::EAPF_ERR_OUT_OF_RANGE),
+            _ => return Err(EAPF_ERR_OUT_OF_RANGE),
         };
         let c = LinkCapsule::new(
             attachment,
@@ -322,7 +388,7 @@ pub(crate) fn arm_clearance<T: Prec>(
         let m = handle_ref(m)?;
         let q = read_q(q, q_len)?;
         let out = OutOne::new(out)?;
-        let EapfScene {
+        let SceneState {
             obstacles,
             capsules,
             cdata,
@@ -331,16 +397,33 @@ pub(crate) fn arm_clearance<T: Prec>(
         } = s;
         cdata.update(capsules, &m.model, data, &q)?;
         let z = [T::zero(); 3];
+        let own = cdata.self_clearance(capsules)?;
+        if let Some(p) = &own {
+            finite_result(&[p.clearance])?;
+        }
+        let (self_clearance, self_capsule, self_other_capsule) = match own {
+            Some(p) => (p.clearance, index32(p.first), index32(p.second)),
+            None => (T::lit(f64::INFINITY), -1, -1),
+        };
         let r = match cdata.clearance(obstacles)? {
-            Some(r) => EapfClearance {
-                clearance: r.min.clearance,
-                colliding: r.colliding as u8,
-                capsule: index32(r.min.capsule),
-                obstacle: index32(r.min.obstacle),
-                on_obstacle: r.min.on_obstacle.into(),
-                on_arm: r.min.on_arm.into(),
-                normal: r.min.normal.into(),
-            },
+            Some(r) => {
+                finite_result(&[r.min.clearance])?;
+                for v in [&r.min.on_obstacle, &r.min.on_arm, &r.min.normal] {
+                    finite_result(v.as_slice())?;
+                }
+                EapfClearance {
+                    clearance: r.min.clearance,
+                    colliding: r.colliding as u8,
+                    capsule: index32(r.min.capsule),
+                    obstacle: index32(r.min.obstacle),
+                    on_obstacle: r.min.on_obstacle.into(),
+                    on_arm: r.min.on_arm.into(),
+                    normal: r.min.normal.into(),
+                    self_clearance,
+                    self_capsule,
+                    self_other_capsule,
+                }
+            }
             None => EapfClearance {
                 clearance: T::lit(f64::INFINITY),
                 colliding: 0,
@@ -349,6 +432,9 @@ pub(crate) fn arm_clearance<T: Prec>(
                 on_obstacle: z,
                 on_arm: z,
                 normal: z,
+                self_clearance,
+                self_capsule,
+                self_other_capsule,
             },
         };
         out.put(r);
@@ -357,7 +443,8 @@ pub(crate) fn arm_clearance<T: Prec>(
 }
 
 // ===================================================================== exports (double)
-// BEGIN EXPORTS
+// Every `#[no_mangle]` function below has a `float` twin in `src/float/scene.rs`,
+// generated by `ffi/gen`.
 
 /// Storage a scene handle needs: `*size` bytes aligned to `*align`.
 #[no_mangle]
@@ -440,8 +527,9 @@ pub unsafe extern "C" fn eapf_scene_set_obstacle(
 }
 
 /// Reads obstacle `index` back (a cylinder's axis normalised).
+/// `EAPF_ERR_OUT_OF_RANGE` for an index not in the scene.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_scene_obstacle(
+pub unsafe extern "C" fn eapf_scene_get_obstacle(
     scene: *const eapf_scene_t,
     index: usize,
     obstacle: *mut eapf_obstacle_t,
@@ -471,7 +559,38 @@ pub unsafe extern "C" fn eapf_scene_advance(scene: *mut eapf_scene_t, dt: f64) -
     advance(scene, dt)
 }
 
-/// Removes every arm capsule (to describe another arm with `eapf_scene_add_capsule`).
+/// Adds the Gen3's mounting table: the half-space z ≤ 0 of the base frame,
+/// with the base and shoulder capsules (0, 1) exempt (the base stands on it;
+/// the shoulder turns about the vertical only, 0.131 m above it). The paper
+/// scene (`eapf_scene_init_paper`) has it as obstacle 3; remove it there with
+/// `eapf_scene_clear_obstacles` and re-adding the others, or leave it out of
+/// a scene of your own. Its index goes to `index` (may be NULL).
+/// `EAPF_ERR_CAPACITY` beyond `EAPF_MAX_OBSTACLES`.
+#[no_mangle]
+pub unsafe extern "C" fn eapf_scene_add_table(
+    scene: *mut eapf_scene_t,
+    index: *mut usize,
+) -> eapf_status_t {
+    add_table(scene, index)
+}
+
+/// Checks capsules `first` and `second` (indices of `eapf_scene_add_capsule`
+/// order) against each other for self-collision. The Gen3 scenes come with
+/// the Gen3's pairs (the 8 that can collide); `eapf_scene_clear_capsules`
+/// removes them with the capsules. `EAPF_ERR_OUT_OF_RANGE` for an index not
+/// held, equal indices or a pair already listed; `EAPF_ERR_CAPACITY` beyond
+/// 64 pairs.
+#[no_mangle]
+pub unsafe extern "C" fn eapf_scene_add_self_pair(
+    scene: *mut eapf_scene_t,
+    first: usize,
+    second: usize,
+) -> eapf_status_t {
+    add_self_pair(scene, first, second)
+}
+
+/// Removes every arm capsule and self-collision pair (to describe another arm
+/// with `eapf_scene_add_capsule` and `eapf_scene_add_self_pair`).
 #[no_mangle]
 pub unsafe extern "C" fn eapf_scene_clear_capsules(scene: *mut eapf_scene_t) -> eapf_status_t {
     clear(scene, true)
@@ -479,7 +598,7 @@ pub unsafe extern "C" fn eapf_scene_clear_capsules(scene: *mut eapf_scene_t) -> 
 
 /// Adds an arm capsule of `radius` ≥ 0 (m) about the segment `a`–`b` (m, 3
 /// each) in the frame of 0-based link `link` (0..6), or of the fixed base for
-/// `link = -1`. `EAPF_ERR_CAPACITY` beyond `EAPF_MAX_CAPSULES`.
+/// `link = EAPF_LINK_BASE`. `EAPF_ERR_CAPACITY` beyond `EAPF_MAX_CAPSULES`.
 #[no_mangle]
 pub unsafe extern "C" fn eapf_scene_add_capsule(
     scene: *mut eapf_scene_t,
@@ -494,9 +613,10 @@ pub unsafe extern "C" fn eapf_scene_add_capsule(
 }
 
 /// Minimum whole-arm clearance of the arm (`model`) at `q` (rad, 7) to the
-/// scene's obstacles, with the closest pair. Uses the scene's own workspace.
+/// scene's obstacles (exempt pairs left out), with the closest pair, and the
+/// smallest self-collision pair clearance. Uses the scene's own workspace.
 #[no_mangle]
-pub unsafe extern "C" fn eapf_clearance(
+pub unsafe extern "C" fn eapf_scene_clearance(
     scene: *mut eapf_scene_t,
     model: *const eapf_model_t,
     q: *const f64,
@@ -505,4 +625,3 @@ pub unsafe extern "C" fn eapf_clearance(
 ) -> eapf_status_t {
     arm_clearance(scene, model, q, q_len, clearance)
 }
-// END EXPORTS

@@ -342,8 +342,16 @@ fn run_ctc_step<T: Real>(c: &Case<T>, p: &mut dyn Probe, out: &mut Out<T>) -> Re
 /// One 1 ms plant step (one RK4 step of the forward dynamics) under `tau`.
 /// Output: the new q and q̇.
 fn run_plant_step<T: Real>(c: &Case<T>, p: &mut dyn Probe, out: &mut Out<T>) -> Result<(), Error> {
-    use eapf_core::plant::{Plant, PlantConfig};
-    let mut plant = Plant::new(&c.model, c.q, c.qd, PlantConfig::default())?;
+    use eapf_core::plant::{Integrator, Plant, PlantConfig};
+    let mut plant = Plant::new(
+        &c.model,
+        c.q,
+        c.qd,
+        PlantConfig {
+            integrator: Integrator::FixedRk4, // fixed cost: one RK4 step
+            ..PlantConfig::default()
+        },
+    )?;
     let mut d: ArmData<T, DOF> = ArmData::new();
     within(p, &mut d, |_| plant.step(&c.tau, T::lit(1e-3)))?;
     out.slice(plant.q().as_slice())?;

@@ -1,4 +1,4 @@
-//! The reactive controller's FMU state (format version 2): constant size (the
+//! The reactive controller's FMU state: constant size (the
 //! planner's snapshot, not a log of its steps), bit-identical rollback and
 //! cross-instance restore through a random-walk escape, and field-level
 //! validation of a state whose checksum is intact.
@@ -19,12 +19,12 @@ use eapf_core::gen3::gen3;
 use eapf_core::geometry::{Obstacle, Shape};
 use eapf_core::planner::{Goal, Planner, PlannerConfig, PlannerSnapshot};
 use eapf_core::scene::paper_start;
-use eapf_fmu::fmi2::logger::Logger;
-use eapf_fmu::fmi2::{Instance, ModelEntry};
-use eapf_fmu::models::controller::{kind, vr};
-use eapf_fmu::models::gen3_closed_loop::Gen3ClosedLoop;
-use eapf_fmu::models::gen3_controller::Gen3Controller;
+use eapf_fmu::fmi::Instance;
+use eapf_fmu::models::controller::kind;
 use nalgebra::{SVector, Vector3};
+
+mod common;
+use common::{instance, ByName};
 
 /// A local minimum of the classic APF with the goal factor (the scene of
 /// core/tests/planner_paper_scene.rs): cylinder (centre, radius, height) and
@@ -76,29 +76,34 @@ fn native_run(n: usize) -> Vec<PlannerSnapshot<f64, 7>> {
 fn configure(i: &mut Instance) {
     let f = FieldParams::<f64>::apf();
     let cfg = native_config();
-    i.set_integer(&[vr::MODE], &[1]).unwrap();
-    i.set_real(
-        &[vr::GAMMA, vr::K_A, vr::K_R, vr::RHO_O, vr::PLANNER_DT],
-        &[f.gamma, f.k_a, f.k_r, f.rho_o, cfg.dt],
-    )
-    .unwrap();
-    i.set_boolean(&[vr::GOAL_FACTOR, vr::ESCAPE], &[true, true])
-        .unwrap();
-    let goal: Vec<u32> = (0..7).map(|k| vr::Q_GOAL + k).collect();
-    i.set_real(&goal, &GOAL).unwrap();
-    let slot = |k: u32| vr::OBSTACLE_PARAM + 20 * k;
+    i.set_int("mode", 1);
+    for (name, x) in [
+        ("gamma", f.gamma),
+        ("k_a", f.k_a),
+        ("k_r", f.k_r),
+        ("rho_o", f.rho_o),
+        ("planner_dt", cfg.dt),
+    ] {
+        i.set_reals(name, &[x]);
+    }
+    i.set_flag("goal_factor", true);
+    i.set_flag("escape", true);
+    i.set_reals("q_goal", &GOAL);
     let (c, r, h) = CYLINDER;
-    let mut params = vec![(slot(0), kind::CYLINDER, [r, h, 0.0], c)];
-    for (k, (c, r)) in SPHERES.iter().enumerate() {
-        params.push((slot(k as u32 + 1), kind::SPHERE, [*r, 0.0, 0.0], *c));
+    let mut slots = vec![(kind::CYLINDER, r, 0.5 * h, c)];
+    for (c, r) in SPHERES {
+        slots.push((kind::SPHERE, r, 0.05, c));
     }
-    for (base, kd, size, centre) in params {
-        i.set_integer(&[base], &[kd]).unwrap();
-        i.set_real(&[base + 1, base + 2, base + 3], &size).unwrap();
-        i.set_real(&[base + 4, base + 5, base + 6], &centre)
-            .unwrap();
+    for (k, (kd, radius, half_length, centre)) in slots.into_iter().enumerate() {
+        let n = k + 1;
+        i.set_int(&format!("obstacle{n}_kind"), kd);
+        i.set_reals(&format!("obstacle{n}_radius"), &[radius]);
+        i.set_reals(&format!("obstacle{n}_half_length"), &[half_length]);
+        i.set_reals(&format!("obstacle{n}_position0"), &centre);
     }
-    i.set_integer(&[slot(3)], &[kind::NONE]).unwrap();
+    i.set_int("obstacle4_kind", kind::NONE);
+    // The native run here is the paper's table-less scene: slot 5 (the table) off.
+    i.set_int("obstacle5_kind", kind::NONE);
 }
 
 /// The measured state fed to the controller.
@@ -106,7 +111,7 @@ fn configure(i: &mut Instance) {
 struct Measured([f64; 7], [f64; 7]);
 
 fn controller() -> (Instance, Measured) {
-    let mut i = Instance::new(ModelEntry::of::<Gen3Controller>(), Logger::silent("c"));
+    let mut i = instance("Gen3Controller");
     configure(&mut i);
     let m = Measured(paper_start::<f64>().into(), [0.0; 7]);
     i.setup_experiment(None, 0.0, None).unwrap();
@@ -117,25 +122,23 @@ fn controller() -> (Instance, Measured) {
 }
 
 fn set_measured(i: &mut Instance, m: &Measured) {
-    let q: Vec<u32> = (0..7).map(|k| vr::Q + k).collect();
-    let qd: Vec<u32> = (0..7).map(|k| vr::QD + k).collect();
-    i.set_real(&q, &m.0).unwrap();
-    i.set_real(&qd, &m.1).unwrap();
+    i.set_reals("q", &m.0);
+    i.set_reals("qd", &m.1);
 }
 
 /// Output rows (bit patterns of tau, q_d, qd_d, qdd_d) of `n` communication
 /// steps with ideal feedback, and the measured state after them.
 fn run(i: &mut Instance, mut m: Measured, n: usize) -> (Vec<Vec<u64>>, Measured) {
     let h = native_config().dt;
-    let vrs: Vec<u32> = [vr::TAU, vr::Q_D, vr::QD_D, vr::QDD_D]
+    let vrs: Vec<u32> = ["tau", "q_d", "qd_d", "qdd_d"]
         .iter()
-        .flat_map(|b| (0..7).map(move |k| b + k))
+        .flat_map(|name| ByName::vrs(i, name))
         .collect();
     let mut rows = Vec::with_capacity(n);
     for _ in 0..n {
         set_measured(i, &m);
         let mut out = vec![0.0; vrs.len()];
-        i.get_real(&vrs, &mut out).unwrap();
+        i.get_float64(&vrs, &mut out).unwrap();
         i.do_step(i.time(), h).unwrap();
         m.0.copy_from_slice(&out[7..14]);
         m.1.copy_from_slice(&out[14..21]);
@@ -234,7 +237,7 @@ fn reactive_state_is_constant_size_and_restores_bit_identically_through_an_escap
         let (again, _) = run(&mut a, *m_at, expected.len());
         assert_eq!(expected, &again[..], "rollback to step {next} diverged");
         // Into a fresh, only-instantiated instance with default parameters.
-        let mut b = Instance::new(ModelEntry::of::<Gen3Controller>(), Logger::silent("b"));
+        let mut b = instance("Gen3Controller");
         b.restore(blob).unwrap();
         let (other, _) = run(&mut b, *m_at, expected.len());
         assert_eq!(
@@ -248,8 +251,8 @@ fn reactive_state_is_constant_size_and_restores_bit_identically_through_an_escap
 
 #[test]
 fn closed_loop_reactive_state_is_constant_size() {
-    let mut i = Instance::new(ModelEntry::of::<Gen3ClosedLoop>(), Logger::silent("cl"));
-    i.set_integer(&[vr::MODE], &[1]).unwrap();
+    let mut i = instance("Gen3ClosedLoop");
+    i.set_int("mode", 1);
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode().unwrap();
@@ -421,7 +424,7 @@ fn reactive_state_fields_are_validated() {
     let mut inf = blob.clone();
     put(&mut inf, best, &f64::INFINITY.to_le_bytes());
     reseal(&mut inf);
-    let mut b = Instance::new(ModelEntry::of::<Gen3Controller>(), Logger::silent("b"));
+    let mut b = instance("Gen3Controller");
     b.restore(&inf).unwrap();
     run(&mut b, m, 10);
     // A version-1 state (the step log) is refused by its version.

@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod evaluate;
+pub mod families;
 pub mod pipeline;
 pub mod scenes;
 pub mod variants;

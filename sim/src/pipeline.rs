@@ -3,20 +3,17 @@
 
 use crate::scenes::{clearance, Scene};
 use eapf_core::collision::{gen3_capsules, ArmCapsules, GEN3_CAPSULE_COUNT};
-use eapf_core::control::{ComputedTorque, CtcGains};
+use eapf_core::control::{ComputedTorque, CtcGains, CtcState, IntegralAction};
 use eapf_core::geometry::Obstacle;
 use eapf_core::kinematics::{ee_jacobian, ArmData};
 use eapf_core::model::ArmModel;
-use eapf_core::planner::{plan, Goal, Outcome, PlannerConfig};
+use eapf_core::planner::{plan_with, Goal, Outcome, PlannerConfig};
 use eapf_core::plant::{Plant, PlantConfig};
 use eapf_core::tracking::TrajectoryTracker;
-use eapf_core::Error;
+use eapf_core::{Error, Payload};
 use eapf_trajopt::{optimise, Limits, Options, Solution, MAX_CONTROL_POINTS};
 use nalgebra::{SVector, Vector3};
 use std::time::Instant;
-
-/// Waypoint capacity of the planned path.
-pub const PATH_CAPACITY: usize = 1024;
 
 /// Why the pipeline stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -71,7 +68,8 @@ pub fn plan_and_optimise(
 ) -> Result<PlannedMotion, PipelineError> {
     let arm = gen3_capsules::<f64>();
     let t0 = Instant::now();
-    let p = plan::<f64, 7, PATH_CAPACITY, _>(
+    let mut waypoints: Vec<[f64; 7]> = Vec::new();
+    let p = plan_with(
         model,
         &arm,
         &scene.obstacles,
@@ -79,12 +77,16 @@ pub fn plan_and_optimise(
         Goal::Joint(scene.goal),
         scene.start,
         0.01,
+        |w| {
+            waypoints.push(w.q.into());
+            Ok(())
+        },
     )?;
     let planning_time = t0.elapsed().as_secs_f64();
     if p.outcome != Outcome::Reached {
         return Err(PipelineError::Planner(format!("{:?}", p.outcome)));
     }
-    let mut path: Vec<[f64; 7]> = p.waypoints.iter().map(|w| w.q.into()).collect();
+    let mut path = waypoints;
     // End exactly at the goal (the planner stops within its tolerance).
     let goal: [f64; 7] = scene.goal.into();
     if path.last() != Some(&goal) {
@@ -128,6 +130,11 @@ pub struct ClosedLoopConfig {
     pub settle_time: f64,
     /// The arm is at the goal when `‖q − q_g‖∞` is below this, rad (default 0.01).
     pub goal_tolerance: f64,
+    /// Integral action of the computed-torque law (default off, the paper's law).
+    pub integral: IntegralAction<f64, 7>,
+    /// The payload the controller's model carries (default none; the plant's
+    /// own payload is in `plant`).
+    pub controller_payload: Payload<f64>,
 }
 
 impl ClosedLoopConfig {
@@ -140,6 +147,8 @@ impl ClosedLoopConfig {
             plant: PlantConfig::default(),
             settle_time: 1.0,
             goal_tolerance: 0.01,
+            integral: IntegralAction::off(),
+            controller_payload: Payload::none(),
         }
     }
 }
@@ -259,6 +268,26 @@ pub fn ee_proximity(
     })
 }
 
+/// When the controller sees the plant's state, in the terms of a co-simulation
+/// master that exchanges values between a plant FMU and a controller FMU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StepOrder {
+    /// At every tick `t_k` the controller computes τ from the plant's state at
+    /// `t_k`, then the plant steps with that τ: the order of a master that reads
+    /// the plant, sets the controller, reads τ, sets it on the plant, then
+    /// steps both (Gauss–Seidel, fmpy's master in scripts/run_paper_scenario.py).
+    #[default]
+    ReadThenStep,
+    /// A master that steps every FMU and then exchanges values (Jacobi:
+    /// libcosim's and Ecos's fixed-step algorithms): the controller's outputs
+    /// are read right after its step to `t_k`, while its inputs still hold the
+    /// plant's state at `t_{k-1}`, so the plant steps from `t_k` with
+    /// τ(`t_k`, q(`t_{k-1}`), q̇(`t_{k-1}`)); at `t_0` the initialisation
+    /// exchange gives τ(`t_0`, q(`t_0`), q̇(`t_0`)). The measurement is one step
+    /// old; the reference (q_d, q̇_d, q̈_d at `t_k`) is not.
+    StepThenExchange,
+}
+
 /// Tracks `motion` on the simulated Gen3 from the trajectory's start at rest.
 /// `velocity_limit` is checked on the measured motion (rad/s).
 pub fn track(
@@ -268,10 +297,37 @@ pub fn track(
     config: &ClosedLoopConfig,
     velocity_limit: &[f64; 7],
 ) -> Result<(Vec<LoopSample>, LoopMetrics), Error> {
+    track_in_order(
+        model,
+        scene,
+        motion,
+        config,
+        velocity_limit,
+        StepOrder::ReadThenStep,
+    )
+}
+
+/// [`track`] with the controller seeing the plant as a co-simulation master
+/// of the given [`StepOrder`] would let it. Every sample and metric is of the
+/// plant's true state at `t_k`; only the state τ is computed from follows
+/// `order`.
+pub fn track_in_order(
+    model: &ArmModel<f64, 7>,
+    scene: &Scene,
+    motion: &PlannedMotion,
+    config: &ClosedLoopConfig,
+    velocity_limit: &[f64; 7],
+    order: StepOrder,
+) -> Result<(Vec<LoopSample>, LoopMetrics), Error> {
     let arm = gen3_capsules::<f64>();
     let traj = motion.solution.trajectory.clone();
-    let tracker: TrajectoryTracker<f64, 7, MAX_CONTROL_POINTS> =
-        TrajectoryTracker::new(traj, ComputedTorque::new(config.gains, config.saturate)?);
+    let tracker: TrajectoryTracker<f64, 7, MAX_CONTROL_POINTS> = TrajectoryTracker::new(
+        traj,
+        ComputedTorque::new(config.gains, config.saturate)?.with_integral(config.integral)?,
+    );
+    let mut ctc_state = CtcState::new();
+    let controller_model = model.with_payload(&config.controller_payload)?;
+    let mut ctl_data = ArmData::new();
     let q0 = SVector::from(tracker.trajectory().start());
     let mut plant = Plant::new(model, q0, SVector::zeros(), config.plant)?;
     let mut data = ArmData::new();
@@ -295,11 +351,26 @@ pub fn track(
     };
     let mut sq_sum = 0.0;
     let mut inside_since: Option<f64> = None;
+    // The plant's state the controller last received (StepThenExchange).
+    let mut seen = (*plant.q(), *plant.qd());
     for k in 0..=steps {
         let t = k as f64 * dt;
         let q = *plant.q();
         let qd = *plant.qd();
-        let out = tracker.update(model, &mut data, t, &q, &qd)?;
+        let (q_in, qd_in) = match order {
+            StepOrder::ReadThenStep => (q, qd),
+            StepOrder::StepThenExchange => seen,
+        };
+        seen = (q, qd);
+        let out = tracker.update_with_state(
+            &controller_model,
+            &mut ctl_data,
+            &mut ctc_state,
+            t,
+            dt,
+            &q_in,
+            &qd_in,
+        )?;
         let obstacles: Vec<_> = scene
             .obstacles
             .iter()

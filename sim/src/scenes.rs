@@ -3,7 +3,8 @@
 //! obstacles).
 
 use eapf_core::collision::{
-    arm_clearance, gen3_capsules, ArmCapsules, CollisionData, GEN3_CAPSULE_COUNT,
+    arm_clearance, gen3_capsules, gen3_mounting_table, ArmCapsules, CollisionData,
+    GEN3_CAPSULE_COUNT,
 };
 use eapf_core::geometry::{Obstacle, Shape};
 use eapf_core::kinematics::{forward_kinematics, ArmData};
@@ -64,7 +65,8 @@ pub fn clearance(
 }
 
 /// `count` seeded random scenes: the paper's obstacles jittered by up to
-/// ±`jitter` m per axis, goals that are collision-free with at least
+/// ±`jitter` m per axis on the Gen3's mounting table, goals that are
+/// collision-free (obstacles, table and self-collision pairs) with at least
 /// `goal_clearance` m (half near the paper's goal, ±0.6 rad per joint; half
 /// uniform within the limits, continuous joints in [−π, π]), the start q = 0
 /// (kept if collision-free, else re-drawn obstacles), and every
@@ -98,6 +100,7 @@ pub fn random_scenes(
             Obstacle::fixed(Shape::cylinder_z(c, r, h).expect("valid")),
             Obstacle::fixed(Shape::sphere(s1, PAPER_SPHERES[0].1).expect("valid")),
             Obstacle::fixed(Shape::sphere(s2, PAPER_SPHERES[1].1).expect("valid")),
+            gen3_mounting_table(),
         ];
         let moving = moving_every > 0 && i % moving_every == moving_every - 1;
         if moving {
@@ -146,10 +149,17 @@ pub fn random_scenes(
                     .collect();
                 clearance(model, &arm, &mut data, &g, &obs) >= goal_clearance
             });
+            // … and free of self-collision by the same margin.
+            let mut placed = CollisionData::new();
+            placed.update(&arm, model, &mut data, &g).expect("finite");
+            let self_free = placed
+                .self_clearance(&arm)
+                .expect("finite")
+                .is_none_or(|p| p.clearance >= goal_clearance);
             forward_kinematics(model, &mut data, &g).expect("finite");
             let above_table =
                 data.link_poses().iter().all(|p| p.pos.z > 0.05) && data.ee_pose().pos.z > 0.05;
-            if ok && above_table {
+            if ok && self_free && above_table {
                 goal = Some(g);
                 break;
             }

@@ -16,6 +16,17 @@ pub struct Variant {
     pub config: PlannerConfig<f64, 7>,
 }
 
+/// The variants the reach suite (`plan_benchmark --suite reach`) runs by
+/// default: the pure field without escape, the default with the random-walk
+/// escape, classic APF with the goal factor and its escape (the random walk
+/// unless switched), and the default (E-APF, goal factor, sampled escape).
+pub const REACH_DEFAULT: [&str; 4] = [
+    "eapf-only",
+    "eapf+walk",
+    "apf+goal+escape",
+    "eapf (default)",
+];
+
 /// Every variant, the project's default (`eapf`) first among the E-APF ones.
 pub fn all(model: &ArmModel<f64, 7>) -> Vec<Variant> {
     let apf = PlannerConfig::apf(model);
@@ -44,7 +55,7 @@ pub fn all(model: &ArmModel<f64, 7>) -> Vec<Variant> {
         },
         Variant {
             name: "apf+goal+escape",
-            description: "classic APF + goal factor + escape",
+            description: "classic APF + goal factor + random-walk escape",
             config: with(apf, true, true),
         },
         Variant {
@@ -59,13 +70,22 @@ pub fn all(model: &ArmModel<f64, 7>) -> Vec<Variant> {
         },
         Variant {
             name: "eapf+escape",
-            description: "E-APF + escape",
+            description: "E-APF + escape (sampled)",
             config: with(eapf, false, true),
         },
         Variant {
             name: "eapf (default)",
-            description: "E-APF + goal factor + escape: the project's default",
+            description: "E-APF + goal factor + sampled escape: the project's default",
             config: eapf,
+        },
+        Variant {
+            name: "eapf+walk",
+            description: "default with the random-walk escape instead of the sampled one",
+            config: {
+                let mut c = eapf;
+                c.escape.sampling.enabled = false;
+                c
+            },
         },
         Variant {
             name: "eapf-inertia-sign",

@@ -54,3 +54,69 @@ fn apf_closed_loop_reaches_the_goal_safely() {
     apf.goal_factor.enabled = true;
     check(apf, CtcGains::paper_apf());
 }
+
+/// `StepOrder::StepThenExchange` (a co-simulation master that steps every FMU,
+/// then exchanges): τ at tick k is the computed torque of the reference at t_k
+/// and the plant's state of tick k − 1 (tick 0: its own). Checked against the
+/// tracker evaluated directly on the recorded states; the arm still reaches
+/// the goal, and the one-tick delay moves q measurably.
+#[test]
+fn step_then_exchange_feeds_the_controller_the_previous_tick() {
+    use eapf_core::control::ComputedTorque;
+    use eapf_core::kinematics::ArmData;
+    use eapf_core::tracking::TrajectoryTracker;
+    use eapf_sim::pipeline::{track_in_order, StepOrder};
+    use eapf_trajopt::MAX_CONTROL_POINTS;
+    use nalgebra::SVector;
+
+    let model = gen3::<f64>();
+    let scene = paper_scene();
+    let limits = Limits::paper();
+    let motion = plan_and_optimise(
+        &model,
+        &scene,
+        PlannerConfig::eapf(&model),
+        &limits,
+        &Options::default(),
+    )
+    .expect("plans");
+    let cfg = ClosedLoopConfig::new(CtcGains::paper_eapf());
+    let run = |order| {
+        track_in_order(&model, &scene, &motion, &cfg, &limits.velocity, order).expect("tracks")
+    };
+    let (seq, _) = run(StepOrder::ReadThenStep);
+    let (jac, m) = run(StepOrder::StepThenExchange);
+    assert_eq!(seq.len(), jac.len());
+    let tracker: TrajectoryTracker<f64, 7, MAX_CONTROL_POINTS> = TrajectoryTracker::new(
+        motion.solution.trajectory.clone(),
+        ComputedTorque::new(cfg.gains, cfg.saturate).expect("gains"),
+    );
+    let mut data = ArmData::new();
+    for k in 0..jac.len() {
+        let seen = &jac[k.saturating_sub(1)];
+        let out = tracker
+            .update(
+                &model,
+                &mut data,
+                jac[k].t,
+                &SVector::from(seen.q),
+                &SVector::from(seen.qd),
+            )
+            .expect("finite");
+        let tau: [f64; 7] = out.control.tau.into();
+        assert_eq!(jac[k].tau, tau, "tick {k}");
+    }
+    assert_eq!(seq[0].tau, jac[0].tau, "the same first torque");
+    let moved = seq
+        .iter()
+        .zip(&jac)
+        .flat_map(|(a, b)| (0..7).map(move |i| (a.q[i] - b.q[i]).abs()))
+        .fold(0.0, f64::max);
+    assert!(moved > 1e-3 && moved < 0.05, "q moved by {moved} rad");
+    assert!(
+        m.final_error < cfg.goal_tolerance,
+        "final error {}",
+        m.final_error
+    );
+    assert!(m.min_clearance > 0.0);
+}

@@ -2,6 +2,7 @@
 //! the two regimes: λ = 100 (no limit active: one linear solve, closed-form
 //! T_f) and λ = 1e7 with the paper's limits (golden-section search with a
 //! clarabel QP per joint and candidate T_f).
+#![allow(missing_docs)] // criterion_group! defines an undocumented `pub fn`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use eapf_trajopt::{optimise, FreeSpace, Limits, Options};

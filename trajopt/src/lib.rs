@@ -632,3 +632,8 @@ fn finish<const N: usize, C: PathChecker<N> + ?Sized>(
         repairs: 0,
     })
 }
+
+/// The README's example, compiled and run as a doctest (`cargo test --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctest;

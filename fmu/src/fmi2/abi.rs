@@ -1,56 +1,41 @@
-//! The 34 exported FMI 2.0 co-simulation functions (`fmi2Functions.h`).
+//! The exported FMI 2.0 functions (`fmi2Functions.h`): the 34 common and
+//! co-simulation functions and the 10 of model exchange.
 //!
 //! Each one checks its pointers, turns them into slices and calls the safe
 //! [`Instance`]; the body runs inside `catch_unwind`, so a panic becomes
-//! `fmi2Error` (logged, instance in the error state) and never unwinds into C.
-//! Instances are independent boxes; nothing here is global.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
-// cbindgen 0.24 (used by the header check) cannot parse `c"..."` literals.
-#![allow(clippy::manual_c_str_literals)]
+//! `fmi2Error` (logged, instance in the error state) and never unwinds into
+//! C. Instances are independent boxes; nothing here is global.
+//! `fmi2Instantiate` is exported by the crate root, which passes its models
+//! to [`instantiate`].
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use super::instance::{Instance, Outcome};
-use super::logger::Logger;
-use super::model::ModelEntry;
 use super::types::*;
+use super::xml::guid_of;
+use crate::fmi::instance::{Instance, Outcome};
+use crate::fmi::logger::{Logger, Sink, Status};
+use crate::fmi::model::{FmiVersion, Interface, ModelEntry};
+use crate::fmi::pointers::{clear_tag, null, slice, slice_mut};
 use std::ffi::{c_char, c_double, c_int, c_uint, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 
 /// An FMU state handed to the importer: a tagged box around the bytes of
-/// [`super::state::serialize`], so a stray pointer is recognised (by the tag)
+/// [`Instance::snapshot`], so a stray pointer is recognised (by the tag)
 /// before its bytes are trusted.
 struct StateBlob {
     tag: u64,
     bytes: Vec<u8>,
 }
-const STATE_TAG: u64 = 0x4541_5046_5354_4154; // "EAPFSTAT"
+const STATE_TAG: u64 = 0x4541_5046_5354_4132; // "EAPFSTA2"
 
-/// `&[T]` from a C array; `None` if `p` is NULL and `n > 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        Some(std::slice::from_raw_parts(p, n))
-    }
+/// The box behind every `fmi2Component`: the tag tells an FMI 2.0 instance
+/// from anything else before it is used.
+pub(crate) struct Component {
+    tag: u64,
+    inst: Instance,
 }
-
-/// `&mut [T]` from a C array; `None` if `p` is NULL and `n > 0`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
-    }
-}
-
-fn null(what: &str) -> String {
-    format!("NULL pointer for {what}")
-}
+const COMPONENT_TAG: u64 = 0x4541_5046_494e_5332; // "EAPFINS2"
 
 /// Runs `body` on the instance behind `c` as FMI function `func`, catching panics.
 unsafe fn with_instance(
@@ -61,7 +46,11 @@ unsafe fn with_instance(
     if c.is_null() {
         return ERROR;
     }
-    let inst = c as *mut Instance;
+    let comp = c as *mut Component;
+    if (*comp).tag != COMPONENT_TAG {
+        return ERROR;
+    }
+    let inst = &mut (*comp).inst as *mut Instance;
     let result = catch_unwind(AssertUnwindSafe(|| (*inst).run(func, body)));
     match result {
         Ok(status) => status as fmi2Status,
@@ -76,33 +65,35 @@ unsafe fn with_instance(
     }
 }
 
-/// Finds the registered model of `guid`.
-fn find_model(guid: &str) -> Option<ModelEntry> {
-    crate::models::registry()
-        .into_iter()
-        .find(|e| e.guid == guid)
+/// The logger sink for the importer's variadic `fmi2CallbackLogger`: always
+/// called with the format `"%s"` so that a `%` in a message is never read as
+/// a conversion.
+fn sink(cb: fmi2CallbackLogger, env: *mut c_void, name: &str) -> Option<Sink> {
+    let cb = cb?;
+    let name = crate::fmi::logger::to_cstring(name);
+    Some(Box::new(move |status, category, message| {
+        // SAFETY: `cb` is the importer's logger (C variadic); the format is
+        // the literal "%s" and its one argument a NUL-terminated string
+        // that lives until the call returns.
+        unsafe {
+            cb(
+                env,
+                name.as_ptr(),
+                status as fmi2Status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    }))
 }
 
-// ---------------------------------------------------------------- common
-
-/// `fmi2GetTypesPlatform`: `"default"`.
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-    b"default\0".as_ptr() as *const c_char
-}
-
-/// `fmi2GetVersion`: `"2.0"`.
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
-    b"2.0\0".as_ptr() as *const c_char
-}
-
-/// `fmi2Instantiate`: returns NULL (after logging why, when a logger is
-/// given) for a NULL/empty instance name, NULL callbacks or logger, an fmuType
-/// other than co-simulation, or a GUID of no model in this library.
+/// `fmi2Instantiate` over `models`: returns NULL (after logging why, when a
+/// logger is given) for a NULL/empty instance name, NULL callbacks or
+/// logger, an interface the model does not offer, or a GUID of no model.
 /// `fmuResourceLocation` may be NULL (no resources are used).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn instantiate(
+    models: &'static [ModelEntry],
     instanceName: *const c_char,
     fmuType: fmi2Type,
     fmuGUID: *const c_char,
@@ -125,49 +116,77 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else {
             CStr::from_ptr(instanceName).to_string_lossy().into_owned()
         };
-        let logger = Logger::new(f.logger, f.component_environment, &name, loggingOn != 0);
+        let logger = Logger::new(
+            sink(f.logger, f.component_environment, &name),
+            &name,
+            loggingOn != 0,
+        );
         let refuse = |msg: String| {
             logger.log(Status::Error, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
-        if name.is_empty() {
+        if name.trim().is_empty() {
             return refuse("instanceName is NULL or empty".into());
-        }
-        if fmuType != FMI2_COSIMULATION {
-            return refuse(format!(
-                "fmuType = {fmuType}: only co-simulation (fmi2CoSimulation = 1) is supported"
-            ));
         }
         if fmuGUID.is_null() {
             return refuse(null("fmuGUID"));
         }
         let guid = CStr::from_ptr(fmuGUID).to_string_lossy();
-        let Some(entry) = find_model(&guid) else {
+        let Some(entry) = models.iter().find(|e| guid_of(e) == guid) else {
             return refuse(format!(
                 "GUID {guid} matches no model of this library (built for {:?})",
-                crate::models::registry()
+                models
                     .iter()
-                    .map(|e| (e.identifier, e.guid.clone()))
+                    .map(|e| (e.identifier, guid_of(e)))
                     .collect::<Vec<_>>()
             ));
         };
-        let inst = Box::new(Instance::new(entry, logger));
+        let interface = match fmuType {
+            FMI2_COSIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE if entry.model_exchange => Interface::ModelExchange,
+            FMI2_MODEL_EXCHANGE => {
+                return refuse(format!(
+                    "{} is a co-simulation FMU only (fmuType = fmi2ModelExchange refused)",
+                    entry.identifier
+                ))
+            }
+            t => return refuse(format!("fmuType = {t}: expected 0 or 1")),
+        };
+        let inst = Instance::new(entry, guid_of(entry), FmiVersion::V2, interface, logger);
         inst.logger.log(Status::Ok, "fmi2Instantiate");
-        Box::into_raw(inst) as *mut c_void
+        Box::into_raw(Box::new(Component {
+            tag: COMPONENT_TAG,
+            inst,
+        })) as *mut c_void
     }));
     r.unwrap_or(std::ptr::null_mut())
+}
+
+// ---------------------------------------------------------------- common
+
+/// `fmi2GetTypesPlatform`: `"default"`.
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: `"2.0"`.
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
 }
 
 /// `fmi2FreeInstance` (NULL is ignored).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    if c.is_null() {
+    if c.is_null() || (*(c as *mut Component)).tag != COMPONENT_TAG {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let inst = Box::from_raw(c as *mut Instance);
-        inst.logger.log(Status::Ok, "fmi2FreeInstance");
-        drop(inst);
+        let comp = c as *mut Component;
+        (*comp).inst.logger.log(Status::Ok, "fmi2FreeInstance");
+        clear_tag(std::ptr::addr_of_mut!((*comp).tag));
+        drop(Box::from_raw(comp));
     }));
 }
 
@@ -221,7 +240,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> fmi2Stat
     })
 }
 
-/// `fmi2ExitInitializationMode`.
+/// `fmi2ExitInitializationMode`: `fmi2Warning` when the model runs on in a
+/// documented degraded mode (the controller's failed plan: it holds).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> fmi2Status {
     with_instance(c, "fmi2ExitInitializationMode", |i| {
@@ -254,7 +274,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     with_instance(c, "fmi2GetReal", |i| {
         let vr = slice(vr, nvr).ok_or_else(|| null("vr"))?;
         let out = slice_mut(value, nvr).ok_or_else(|| null("value"))?;
-        i.get_real(vr, out)
+        i.get_float64(vr, out)
     })
 }
 
@@ -269,7 +289,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     with_instance(c, "fmi2GetInteger", |i| {
         let vr = slice(vr, nvr).ok_or_else(|| null("vr"))?;
         let out = slice_mut(value, nvr).ok_or_else(|| null("value"))?;
-        i.get_integer(vr, out)
+        i.get_int32(vr, out)
     })
 }
 
@@ -319,7 +339,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     with_instance(c, "fmi2SetReal", |i| {
         let vr = slice(vr, nvr).ok_or_else(|| null("vr"))?;
         let x = slice(value, nvr).ok_or_else(|| null("value"))?;
-        i.set_real(vr, x)
+        i.set_float64(vr, x)
     })
 }
 
@@ -334,7 +354,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     with_instance(c, "fmi2SetInteger", |i| {
         let vr = slice(vr, nvr).ok_or_else(|| null("vr"))?;
         let x = slice(value, nvr).ok_or_else(|| null("value"))?;
-        i.set_integer(vr, x)
+        i.set_int32(vr, x)
     })
 }
 
@@ -403,7 +423,7 @@ unsafe fn blob<'a>(p: *mut c_void) -> Result<&'a mut StateBlob, String> {
     }
     let b = &mut *(p as *mut StateBlob);
     if b.tag != STATE_TAG {
-        return Err("FMUstate was not created by this library".into());
+        return Err("FMUstate was not created by this library's FMI 2.0 functions".into());
     }
     Ok(b)
 }
@@ -428,8 +448,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             return Ok(Status::Ok);
         }
         blob(*FMUstate)?;
-        let b = Box::from_raw(*FMUstate as *mut StateBlob);
-        drop(b);
+        let b = *FMUstate as *mut StateBlob;
+        clear_tag(std::ptr::addr_of_mut!((*b).tag));
+        drop(Box::from_raw(b));
         *FMUstate = std::ptr::null_mut();
         Ok(Status::Ok)
     })
@@ -475,7 +496,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 }
 
 /// `fmi2DeSerializeFMUstate`: validates the bytes (magic, version, length,
-/// checksum, model and GUID, and by restoring them into a scratch copy) and
+/// checksum, model and GUID, and by rebuilding the model from them) and
 /// creates a state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -490,7 +511,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         }
         let bytes =
             slice(serializedState as *const u8, size).ok_or_else(|| null("serializedState"))?;
-        super::state::deserialize(i, bytes)?;
+        i.validate_state(bytes)?;
         let blob = Box::new(StateBlob {
             tag: STATE_TAG,
             bytes: bytes.to_vec(),
@@ -561,9 +582,9 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     })
 }
 
-// ---------------------------------------------------------------- stepping
+// ---------------------------------------------------------------- co-simulation
 
-/// `fmi2DoStep`: synchronous; `ceil(h / max_step)` internal substeps.
+/// `fmi2DoStep`: synchronous.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(
     c: *mut c_void,
@@ -587,11 +608,10 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> fmi2Status {
 }
 
 fn discard(i: &mut Instance, what: &str) -> Outcome {
-    i.logger.log(
-        Status::Discard,
-        &format!("{what}: status not available (fmi2DoStep is synchronous and never returns fmi2Pending)"),
-    );
-    Ok(Status::Discard)
+    i.discard(
+        what,
+        "status not available (fmi2DoStep is synchronous and never returns fmi2Pending)",
+    )
 }
 
 /// `fmi2GetStatus`: no status kind applies (no asynchronous steps): `fmi2Discard`.
@@ -668,5 +688,134 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     let _ = (s, value);
     with_instance(c, "fmi2GetStringStatus", |i| {
         discard(i, "fmi2GetStringStatus")
+    })
+}
+
+// ---------------------------------------------------------------- model exchange
+
+/// `fmi2EnterEventMode`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: *mut c_void) -> fmi2Status {
+    with_instance(c, "fmi2EnterEventMode", |i| i.enter_event_mode())
+}
+
+/// `fmi2NewDiscreteStates`: no discrete states, events or time events: every
+/// flag of `eventInfo` false.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: *mut c_void,
+    eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    with_instance(c, "fmi2NewDiscreteStates", |i| {
+        if eventInfo.is_null() {
+            return Err(null("fmi2EventInfo"));
+        }
+        let s = i.update_discrete_states()?;
+        *eventInfo = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        };
+        Ok(s)
+    })
+}
+
+/// `fmi2EnterContinuousTimeMode`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: *mut c_void) -> fmi2Status {
+    with_instance(c, "fmi2EnterContinuousTimeMode", |i| {
+        i.enter_continuous_time_mode()
+    })
+}
+
+/// `fmi2CompletedIntegratorStep`: never asks for event mode or termination.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: *mut c_void,
+    noSetFMUStatePriorToCurrentPoint: c_int,
+    enterEventMode: *mut c_int,
+    terminateSimulation: *mut c_int,
+) -> fmi2Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    with_instance(c, "fmi2CompletedIntegratorStep", |i| {
+        if enterEventMode.is_null() || terminateSimulation.is_null() {
+            return Err(null("enterEventMode or terminateSimulation"));
+        }
+        let s = i.completed_integrator_step()?;
+        *enterEventMode = 0;
+        *terminateSimulation = 0;
+        Ok(s)
+    })
+}
+
+/// `fmi2SetTime`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: *mut c_void, time: c_double) -> fmi2Status {
+    with_instance(c, "fmi2SetTime", |i| i.set_time(time))
+}
+
+/// `fmi2SetContinuousStates`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: *mut c_void,
+    x: *const c_double,
+    nx: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetContinuousStates", |i| {
+        let x = slice(x, nx).ok_or_else(|| null("x"))?;
+        i.set_continuous_states(x)
+    })
+}
+
+/// `fmi2GetDerivatives`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: *mut c_void,
+    derivatives: *mut c_double,
+    nx: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetDerivatives", |i| {
+        let out = slice_mut(derivatives, nx).ok_or_else(|| null("derivatives"))?;
+        i.get_derivatives(out)
+    })
+}
+
+/// `fmi2GetEventIndicators` (the plant has none: `ni` must be 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: *mut c_void,
+    eventIndicators: *mut c_double,
+    ni: usize,
+) -> fmi2Status {
+    let _ = eventIndicators;
+    with_instance(c, "fmi2GetEventIndicators", |i| i.get_event_indicators(ni))
+}
+
+/// `fmi2GetContinuousStates`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: *mut c_void,
+    x: *mut c_double,
+    nx: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetContinuousStates", |i| {
+        let out = slice_mut(x, nx).ok_or_else(|| null("x"))?;
+        i.get_continuous_states(out)
+    })
+}
+
+/// `fmi2GetNominalsOfContinuousStates`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: *mut c_void,
+    x_nominal: *mut c_double,
+    nx: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetNominalsOfContinuousStates", |i| {
+        let out = slice_mut(x_nominal, nx).ok_or_else(|| null("x_nominal"))?;
+        i.get_nominals(out)
     })
 }

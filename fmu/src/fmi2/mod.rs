@@ -1,25 +1,14 @@
-//! A hand-written FMI 2.0 co-simulation layer, generic over [`Model`]
-//! (the split of modelica/Reference-FMUs: FMI glue here, physics in the model).
+//! FMI 2.0 over the shared layer ([`crate::fmi`]): the C types, the 44
+//! exported `fmi2*` functions (co-simulation and model exchange) and the
+//! `modelDescription.xml` with its GUID.
 //!
-//! - [`table`]: the variable table every model declares;
-//! - [`values`]: an instance's variable values;
-//! - [`model`]: the [`Model`] trait and its registry entry;
-//! - [`instance`]: the state machine and every check on calls;
-//! - [`state`]: FMU states as validated little-endian bytes;
-//! - [`xml`]: `modelDescription.xml` and the HTML documentation from the table;
-//! - [`abi`]: the 34 exported `fmi2*` C functions.
+//! - [`types`]: the C types of `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h`;
+//! - [`abi`]: the `extern "C"` functions (pointer checks, `catch_unwind`,
+//!   dispatch to [`crate::fmi::Instance`]); `fmi2Instantiate` itself is
+//!   exported by the crate root, which hands the layer its models;
+//! - [`xml`]: `modelDescription.xml`, the HTML documentation and the SVG
+//!   diagram, from the variable table.
 
 pub mod abi;
-pub mod instance;
-pub mod logger;
-pub mod model;
-pub mod state;
-pub mod table;
 pub mod types;
-pub mod values;
 pub mod xml;
-
-pub use instance::{Instance, Mode};
-pub use model::{Model, ModelEntry, ModelError};
-pub use table::{Causality, DefaultExperiment, Initial, Kind, Variability, Variable};
-pub use values::Values;

@@ -2,7 +2,7 @@
 //! kept as `c_int` aliases so that any integer an importer passes is defined
 //! behaviour; the exported signatures use the primitive C types so that the
 //! header check (tests/c_header.rs) compares them with the official header.
-#![allow(non_camel_case_types)]
+#![allow(non_camel_case_types, non_snake_case)]
 
 use std::ffi::{c_char, c_int, c_void};
 
@@ -40,26 +40,28 @@ pub struct fmi2CallbackFunctions {
     pub component_environment: *mut c_void,
 }
 
-/// `fmi2Status` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(i32)]
-pub enum Status {
-    /// `fmi2OK`.
-    Ok = 0,
-    /// `fmi2Warning`.
-    Warning = 1,
-    /// `fmi2Discard`.
-    Discard = 2,
-    /// `fmi2Error`.
-    Error = 3,
-    /// `fmi2Fatal`.
-    Fatal = 4,
-    /// `fmi2Pending`.
-    Pending = 5,
-}
-
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_COSIMULATION: fmi2Type = 1;
+
+/// `fmi2EventInfo` (field order and types of `fmi2FunctionTypes.h`;
+/// `fmi2Boolean` is `int`).
+#[repr(C)]
+pub struct fmi2EventInfo {
+    /// The FMU needs another event iteration.
+    pub newDiscreteStatesNeeded: c_int,
+    /// The FMU asks to stop.
+    pub terminateSimulation: c_int,
+    /// The nominals of the continuous states changed.
+    pub nominalsOfContinuousStatesChanged: c_int,
+    /// The values of the continuous states changed.
+    pub valuesOfContinuousStatesChanged: c_int,
+    /// `nextEventTime` holds the next time event.
+    pub nextEventTimeDefined: c_int,
+    /// Next time event, s.
+    pub nextEventTime: f64,
+}
 /// `fmi2DoStepStatus`.
 pub const FMI2_DO_STEP_STATUS: fmi2StatusKind = 0;
 /// `fmi2PendingStatus`.

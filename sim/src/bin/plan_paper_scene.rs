@@ -1,13 +1,33 @@
 //! Plans the paper's scene with every planner variant and prints a table beside
-//! the paper's claims. `--json <path>` also writes the figures.
+//! the paper's claims. `--json <path>` also writes the figures (`--help`).
 
 use eapf_core::gen3::gen3;
 use eapf_sim::evaluate::run;
 use eapf_sim::scenes::paper_scene;
 use eapf_sim::variants;
 
+/// Plans the paper's scene with every planner variant and prints a table beside
+/// the paper's claims.
+#[derive(clap::Parser)]
+struct Args {
+    /// Also write the figures as JSON to this file.
+    #[arg(long, value_name = "PATH")]
+    json: Option<std::path::PathBuf>,
+}
+
+/// Prints `plan_paper_scene: <message>` and exits with status 1.
+fn fail(message: String) -> ! {
+    eprintln!("plan_paper_scene: {message}");
+    std::process::exit(1)
+}
+
 fn main() {
-    let json_path = std::env::args().skip_while(|a| a != "--json").nth(1);
+    let Args { json: json_path } = clap::Parser::parse();
+    // Opened now so that a bad path fails before the run, not after it.
+    let json_file = json_path.as_ref().map(|p| {
+        std::fs::File::create(p)
+            .unwrap_or_else(|e| fail(format!("cannot create {}: {e}", p.display())))
+    });
     let model = gen3::<f64>();
     let scene = paper_scene();
     println!("# The paper's scene (start q = 0, goal [1.5, -0.8, 0.5, -0.9, 0.6, 0.3, -0.4], cylinder + 2 spheres)\n");
@@ -56,8 +76,9 @@ fn main() {
     println!("\nThe paper's claims (Section VI): both APF and E-APF reach the goal (APF in 2.0426 s, E-APF in 2.1216 s after");
     println!("optimisation and tracking); APF shows sharp turns and oscillation near obstacles, E-APF a smoother path with a");
     println!("larger distance to the obstacles. Variants marked paper-gains use the paper's printed k_r = 10.");
-    if let Some(p) = json_path {
-        std::fs::write(&p, serde_json::to_string_pretty(&rows).expect("json")).expect("write");
-        println!("\nwrote {p}");
+    if let (Some(file), Some(p)) = (json_file, &json_path) {
+        serde_json::to_writer_pretty(file, &rows)
+            .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", p.display())));
+        println!("\nwrote {}", p.display());
     }
 }

@@ -1,0 +1,266 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Gen3Controller" instantiationToken="{46413e46-94d9-580e-a053-fe6851cb5d26}" description="E-APF whole-arm planner (plan-then-track with a minimum-jerk time-optimal trajectory, or reactive) and computed-torque controller for the Kinova Gen3" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Gen3Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Calls and mode changes (verbose)"/>
+    <Category name="logStatusWarning" description="Model warnings: planning failures after which the model keeps answering"/>
+    <Category name="logStatusDiscard" description="Calls that return Discard"/>
+    <Category name="logStatusError" description="Calls that return Error (always logged)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="7" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="q" valueReference="1" description="Measured joint angles" causality="input" variability="continuous" unit="rad" start="0 0 0 0 0 0 0">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="qd" valueReference="8" description="Measured joint angular velocities" causality="input" variability="continuous" unit="rad/s" start="0 0 0 0 0 0 0">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="obstacle1_position" valueReference="15" description="Obstacle 1 centre, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m" min="-100" max="100" start="0 0.7 0.9">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle1_velocity" valueReference="18" description="Obstacle 1 velocity, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle2_position" valueReference="21" description="Obstacle 2 centre, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m" min="-100" max="100" start="0 0.3 1">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle2_velocity" valueReference="24" description="Obstacle 2 velocity, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle3_position" valueReference="27" description="Obstacle 3 centre, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle3_velocity" valueReference="30" description="Obstacle 3 velocity, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle4_position" valueReference="33" description="Obstacle 4 centre, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m" min="-100" max="100" start="0 0 -10">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle4_velocity" valueReference="36" description="Obstacle 4 velocity, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_position" valueReference="39" description="Obstacle 5 centre, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m" min="-100" max="100" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_velocity" valueReference="42" description="Obstacle 5 velocity, base frame; used when obstacles_from_inputs" causality="input" variability="continuous" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="tau" valueReference="45" description="Commanded joint torques (computed torque)" causality="output" variability="continuous" initial="calculated" unit="N.m">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="q_d" valueReference="52" description="Reference joint angles" causality="output" variability="continuous" initial="calculated" unit="rad">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="qd_d" valueReference="59" description="Reference joint angular velocities" causality="output" variability="continuous" initial="calculated" unit="rad/s">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="qdd_d" valueReference="66" description="Reference joint angular accelerations" causality="output" variability="continuous" initial="calculated" unit="rad/s2">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="ee_position" valueReference="73" description="Measured end-effector position, base frame" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="ee_velocity" valueReference="76" description="Measured end-effector linear velocity, base frame" causality="output" variability="continuous" initial="calculated" unit="m/s">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="goal_distance" valueReference="79" description="End-effector distance to the goal pose&apos;s end effector" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="goal_speed" valueReference="80" description="End-effector speed relative to the (static) goal" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="obstacle_distance" valueReference="81" description="End-effector distance to the closest obstacle&apos;s surface (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="obstacle_speed" valueReference="82" description="End-effector speed relative to the closest obstacle" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="min_clearance" valueReference="83" description="Minimum whole-arm clearance (Gen3 capsules) to the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="goal_error" valueReference="84" description="max_i |q_i - q_goal_i|" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="T_f" valueReference="85" description="Trajectory duration (plan-then-track; 0 if planning failed) or time the reactive planner reached the goal (0 until then)" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Int32 name="closest_obstacle" valueReference="86" description="Slot (1-4) of the obstacle closest to the end effector, 0 = none" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="status" valueReference="87" description="0 planning, 1 tracking, 2 reached, 3 stalled (holding), 4 error (holding)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="saturated" valueReference="88" description="Bit i-1 set when joint i&apos;s torque was clamped at its effort limit" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="q_goal[1]" valueReference="89" description="Goal joint angles, joint 1" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.5"/>
+    <Float64 name="q_goal[2]" valueReference="90" description="Goal joint angles, joint 2" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.24" max="2.24" start="-0.8"/>
+    <Float64 name="q_goal[3]" valueReference="91" description="Goal joint angles, joint 3" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5"/>
+    <Float64 name="q_goal[4]" valueReference="92" description="Goal joint angles, joint 4" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.57" max="2.57" start="-0.9"/>
+    <Float64 name="q_goal[5]" valueReference="93" description="Goal joint angles, joint 5" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.6"/>
+    <Float64 name="q_goal[6]" valueReference="94" description="Goal joint angles, joint 6" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.09" max="2.09" start="0.3"/>
+    <Float64 name="q_goal[7]" valueReference="95" description="Goal joint angles, joint 7" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="-0.4"/>
+    <Int32 name="mode" valueReference="96" description="0 plan-then-track (plan + optimise at initialisation, then track), 1 reactive (one planner step per planner_dt)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Boolean name="plan_from_q0" valueReference="97" description="Plan from plan_q0 instead of the measured q at initialisation" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="plan_q0[1]" valueReference="98" description="Start joint angles when plan_from_q0, joint 1" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="plan_q0[2]" valueReference="99" description="Start joint angles when plan_from_q0, joint 2" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.24" max="2.24" start="0"/>
+    <Float64 name="plan_q0[3]" valueReference="100" description="Start joint angles when plan_from_q0, joint 3" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="plan_q0[4]" valueReference="101" description="Start joint angles when plan_from_q0, joint 4" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.57" max="2.57" start="0"/>
+    <Float64 name="plan_q0[5]" valueReference="102" description="Start joint angles when plan_from_q0, joint 5" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="plan_q0[6]" valueReference="103" description="Start joint angles when plan_from_q0, joint 6" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.09" max="2.09" start="0"/>
+    <Float64 name="plan_q0[7]" valueReference="104" description="Start joint angles when plan_from_q0, joint 7" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="gamma" valueReference="105" description="E-APF velocity scaling factor (paper Table I: 0.8); 0 = classic APF" causality="parameter" variability="fixed" initial="exact" min="0" max="0.999" start="0.8"/>
+    <Float64 name="k_a" valueReference="106" description="Attractive gain (paper Table I: 5; at most 10 so that gamma*k_a &lt; 10, as the paper&apos;s velocity sign requires)" causality="parameter" variability="fixed" initial="exact" min="0" max="10" start="5"/>
+    <Float64 name="k_r" valueReference="107" description="Repulsive gain, N.m^2 (paper Table I: 10; project default 0.02, see eapf_core::field::PROJECT_K_R)" causality="parameter" variability="fixed" initial="exact" min="0" max="10000" start="0.02"/>
+    <Float64 name="rho_o" valueReference="108" description="Obstacle influence distance (paper Table I: 0.4 m; at least 0.01 m, above the 5 mm distance floor of the repulsive force)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="10" start="0.4"/>
+    <Boolean name="goal_factor" valueReference="109" description="Ge &amp; Cui goal-distance factor on the repulsive potential" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="escape" valueReference="110" description="Random-walk local-minimum escape" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Int32 name="scheme" valueReference="111" description="Planner integration scheme: 0 second-order virtual mass (default), 1 first-order (the field commands the joint velocity or step; first_order_* apply)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Int32 name="velocity_sign" valueReference="112" description="Sign of the E-APF velocity terms: 0 the scheme&apos;s preset, 1 the paper&apos;s printed sign (m_v = 1 + gamma k_a), 2 the consistent sign (m_v = 1)" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Int32 name="first_order_command" valueReference="113" description="First order: 0 joint velocity = force / m_v, 1 normalised joint step of first_order_step rad per tick" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1"/>
+    <Float64 name="first_order_step" valueReference="114" description="First order, normalised step: joint step length per planner tick" causality="parameter" variability="fixed" initial="exact" unit="rad" min="1e-6" max="1" start="0.01"/>
+    <Float64 name="first_order_braking" valueReference="115" description="First order, normalised step: braking distance (rad, or m with end-effector attraction); the step shrinks within it" causality="parameter" variability="fixed" initial="exact" min="1e-6" max="10" start="0.05"/>
+    <Int32 name="first_order_attraction" valueReference="116" description="First order: 0 joint attraction, 1 end effector attracted to the goal&apos;s end-effector position" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Boolean name="first_order_attractive_term" valueReference="117" description="First order: the attractive velocity term gamma k_a dv_e on" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="first_order_repulsive_term" valueReference="118" description="First order: the repulsive velocity term on" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Int32 name="first_order_difference" valueReference="119" description="First order: dv differenced 0 per tick, 1 per second" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="kp" valueReference="120" description="Computed-torque proportional gain (paper: 49 E-APF, 25 APF)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" max="10000" start="49"/>
+    <Float64 name="kd" valueReference="121" description="Computed-torque derivative gain (paper: 11.2 E-APF, 10 APF)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" max="1000" start="11.2"/>
+    <Boolean name="saturate" valueReference="122" description="Clamp torques at the Gen3 effort limits (39 N.m joints 1-4, 9 N.m joints 5-7)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="velocity_limit" valueReference="123" description="Trajectory velocity limit (paper: 10 rad/s)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0.001" max="100" start="10 10 10 10 10 10 10">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="acceleration_limit" valueReference="130" description="Trajectory acceleration limit (paper: 50 rad/s^2)" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" min="0.001" max="10000" start="50 50 50 50 50 50 50">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="lambda" valueReference="137" description="Time weight of the optimiser: cost = jerk integral + lambda T_f" causality="parameter" variability="fixed" initial="exact" min="1e-6" max="1000000000" start="100"/>
+    <Float64 name="goal_tolerance" valueReference="138" description="status = reached when max_i |q_i - q_goal_i| is below this after T_f" causality="parameter" variability="fixed" initial="exact" unit="rad" min="1e-6" max="1" start="0.01"/>
+    <Boolean name="obstacles_from_inputs" valueReference="139" description="Obstacle positions and velocities from the obstacle inputs; otherwise position0 + velocity0 t" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="planner_dt" valueReference="140" description="Reactive mode: planner step; a communication step h takes ceil(h/planner_dt) planner steps" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="0.1" start="0.001"/>
+    <Float64 name="resync_threshold" valueReference="141" description="Reactive mode: the planner restarts from the measured state when they differ by more than this" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" max="10" start="0.05"/>
+    <Int32 name="obstacle1_kind" valueReference="142" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="2"/>
+    <Int32 name="obstacle1_exempt_capsules" valueReference="143" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle1_radius" valueReference="144" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_length" valueReference="145" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_extents" valueReference="146" description="Obstacle 1 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle1_position0" valueReference="149" description="Obstacle 1 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.7 0.9">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle1_orientation0" valueReference="152" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle1_velocity0" valueReference="155" description="Obstacle 1 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Int32 name="obstacle2_kind" valueReference="158" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle2_exempt_capsules" valueReference="159" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle2_radius" valueReference="160" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle2_half_length" valueReference="161" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle2_half_extents" valueReference="162" description="Obstacle 2 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle2_position0" valueReference="165" description="Obstacle 2 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.3 1">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle2_orientation0" valueReference="168" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle2_velocity0" valueReference="171" description="Obstacle 2 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Int32 name="obstacle3_kind" valueReference="174" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle3_exempt_capsules" valueReference="175" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle3_radius" valueReference="176" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle3_half_length" valueReference="177" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle3_half_extents" valueReference="178" description="Obstacle 3 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle3_position0" valueReference="181" description="Obstacle 3 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle3_orientation0" valueReference="184" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle3_velocity0" valueReference="187" description="Obstacle 3 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Int32 name="obstacle4_kind" valueReference="190" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
+    <Int32 name="obstacle4_exempt_capsules" valueReference="191" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle4_radius" valueReference="192" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_length" valueReference="193" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_extents" valueReference="194" description="Obstacle 4 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle4_position0" valueReference="197" description="Obstacle 4 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 -10">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle4_orientation0" valueReference="200" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle4_velocity0" valueReference="203" description="Obstacle 4 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Int32 name="obstacle5_kind" valueReference="206" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="5"/>
+    <Int32 name="obstacle5_exempt_capsules" valueReference="207" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="3"/>
+    <Float64 name="obstacle5_radius" valueReference="208" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_length" valueReference="209" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_extents" valueReference="210" description="Obstacle 5 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_position0" valueReference="213" description="Obstacle 5 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_orientation0" valueReference="216" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_velocity0" valueReference="219" description="Obstacle 5 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="45" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="52" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="59" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="66" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="73" dependencies="1 8"/>
+    <Output valueReference="76" dependencies="1 8"/>
+    <Output valueReference="79" dependencies="1 8"/>
+    <Output valueReference="80" dependencies="1 8"/>
+    <Output valueReference="81" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="82" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="83" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="84" dependencies="1 8"/>
+    <Output valueReference="85" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="86" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="87" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <Output valueReference="88" dependencies="1 8 15 18 21 24 27 30 33 36 39 42"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="76"/>
+    <InitialUnknown valueReference="79"/>
+    <InitialUnknown valueReference="80"/>
+    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="82"/>
+    <InitialUnknown valueReference="83"/>
+    <InitialUnknown valueReference="84"/>
+    <InitialUnknown valueReference="85"/>
+    <InitialUnknown valueReference="86"/>
+    <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="88"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -969,6 +969,7 @@ impl Instance {
         if rec.stale > (STALE_ALL | STALE_DEPENDENT) {
             return Err("bad flags in FMU state".into());
         }
+        self.check_state_reals(&rec.values)?;
         let model = match &rec.model {
             Some(b) => Some(self.entry.restore(&rec.values, b).map_err(|e| e.0)?),
             None => None,
@@ -977,6 +978,32 @@ impl Instance {
             return Err("FMU state after initialisation without model state".into());
         }
         Ok((rec, model, mode))
+    }
+
+    /// The Float64 values of a state are finite, and those the importer
+    /// writes (parameters, inputs) obey the `[min, max]` that `set_float64`
+    /// enforces. A state is only ever made from such values, so anything
+    /// else is a corrupted or forged state (found by the `fmu_state` fuzz
+    /// target: a NaN parameter was restored and read back on OK).
+    fn check_state_reals(&self, values: &Values) -> Result<(), String> {
+        for v in self.entry.table.variables() {
+            let Attributes::Float64 { min, max, .. } = &v.attributes else {
+                continue;
+            };
+            for e in 0..v.len {
+                let x = values.reals[v.slot + e];
+                let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
+                let lo = min.as_ref().filter(|_| settable).map_or(f64::NEG_INFINITY, |m| m[e]);
+                let hi = max.as_ref().filter(|_| settable).map_or(f64::INFINITY, |m| m[e]);
+                if !x.is_finite() || x < lo || x > hi {
+                    return Err(format!(
+                        "FMU state: {} = {x} is not a value of the variable (finite, in [{lo}, {hi}])",
+                        v.name
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Validates serialised bytes (`DeserializeFMUState`).

@@ -156,10 +156,6 @@ def ffi_firmware():
     return ffi_firmware
 
 
-@pytest.mark.xfail(strict=False, reason="regression found at the end of the 2026-12-15 session: "
-                   "the firmware staticlib links rust_begin_unwind again (a panic path entered "
-                   "with the safety/reach/fidelity planner code); to be traced with "
-                   "scripts/firmware.py nopanic")
 def test_firmware_loop_matches_host(ffi_firmware, libdir, tmp_path):
     import firmware
     elf = ffi_firmware.build_loop()
@@ -178,9 +174,6 @@ def test_firmware_loop_matches_host(ffi_firmware, libdir, tmp_path):
     assert fw["stream.arrived"][0] > 0
 
 
-@pytest.mark.xfail(strict=False, reason="regression found at the end of the 2026-12-15 session: "
-                   "a panic path (rust_begin_unwind) entered the firmware staticlib with the "
-                   "safety/reach/fidelity planner code; trace with scripts/firmware.py nopanic")
 def test_firmware_no_panic_link(ffi_firmware):
     ok, n, err = ffi_firmware.nopanic()
     assert ok, err

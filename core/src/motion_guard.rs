@@ -58,9 +58,14 @@ impl<T: Real, const N: usize, const C: usize> SweepBounds<T, N, C> {
                 let mut reach = c.a().norm().max(c.b().norm());
                 // Joint `link` first (the capsule's own frame origin), then
                 // each joint closer to the base adds one frame offset.
-                for j in (0..=link).rev() {
-                    l[j] = reach;
-                    reach += model.origin_in_parent[j].norm();
+                for (lj, o) in l
+                    .iter_mut()
+                    .zip(&model.origin_in_parent)
+                    .take(link + 1)
+                    .rev()
+                {
+                    *lj = reach;
+                    reach += o.norm();
                 }
             }
             // Same capacity C on both sides.

@@ -312,9 +312,22 @@ impl<T: Real, const N: usize> Plant<T, N> {
     /// at the initial pose (the error control covers the rest).
     fn friction_is_stiff(&mut self, q: &SVector<T, N>) -> Result<bool, Error> {
         let m = mass_matrix(&self.model, &mut self.data, q)?;
-        let inv = m.try_inverse().ok_or(Error::NotPositiveDefinite)?;
+        // (M⁻¹)ᵢᵢ from Cholesky solves against the unit vectors (the solve
+        // forward dynamics uses: no panic path in the firmware build, unlike
+        // a general inverse).
+        let chol = Cholesky::new(m).ok_or(Error::NotPositiveDefinite)?;
         let d = friction_damping(&self.config, &SVector::zeros());
-        Ok((0..N).any(|i| d[i] > rk4_friction_limit(T::one() / inv[(i, i)], self.config.max_step)))
+        for (i, &di) in d.iter().enumerate() {
+            let mut e = SVector::<T, N>::zeros();
+            if let Some(x) = e.get_mut(i) {
+                *x = T::one();
+            }
+            let inv_ii = chol.solve(&e).get(i).copied().unwrap_or_else(T::one);
+            if di > rk4_friction_limit(T::one() / inv_ii, self.config.max_step) {
+                return Ok(true);
+            }
+        }
+        Ok(false)
     }
 
     /// Friction torque at joint velocity `qd`, N·m ([`friction_torque`]).

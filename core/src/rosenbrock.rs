@@ -224,7 +224,10 @@ impl<T: Real, const N: usize> Lu<T, N> {
     }
 
     fn solve(&self, b: SVector<T, N>) -> SVector<T, N> {
-        let mut x = SVector::<T, N>::from_fn(|i, _| b[self.perm[i]]);
+        // `perm` is a permutation of 0..N (built in `new`); `get` keeps the
+        // firmware build free of a bounds-check panic path.
+        let mut x =
+            SVector::<T, N>::from_fn(|i, _| b.get(self.perm[i]).copied().unwrap_or_else(T::zero));
         for i in 0..N {
             for j in 0..i {
                 let y = x[j];

@@ -179,7 +179,7 @@ impl<T: Real, const N: usize> Tree<T, N> {
     fn nearest(&self, q: &SVector<T, N>) -> usize {
         let mut best = 0;
         let mut d = T::lit(f64::INFINITY);
-        for (i, n) in self.nodes[..self.len].iter().enumerate() {
+        for (i, n) in self.nodes.iter().take(self.len).enumerate() {
             let e = (n - q).norm_squared();
             if e < d {
                 d = e;
@@ -189,13 +189,23 @@ impl<T: Real, const N: usize> Tree<T, N> {
         best
     }
     fn push(&mut self, q: SVector<T, N>, parent: usize) -> Option<usize> {
-        if self.len >= ESCAPE_TREE_CAPACITY {
+        let (Some(node), Some(up)) = (self.nodes.get_mut(self.len), self.parent.get_mut(self.len))
+        else {
             return None;
-        }
-        self.nodes[self.len] = q;
-        self.parent[self.len] = parent as u16;
+        };
+        *node = q;
+        *up = parent as u16;
         self.len += 1;
         Some(self.len - 1)
+    }
+    /// Node `i` (the root for an index past the tree: never reached, the
+    /// indices come from the tree; no panic path in the firmware build).
+    fn node(&self, i: usize) -> SVector<T, N> {
+        self.nodes.get(i).copied().unwrap_or(self.nodes[0])
+    }
+    /// The parent of node `i` (the root for the root or an index past the tree).
+    fn parent_of(&self, i: usize) -> usize {
+        self.parent.get(i).map_or(0, |&p| p as usize)
     }
 }
 
@@ -215,7 +225,7 @@ fn extend<T: Real, const N: usize, const C: usize>(
     step: T,
 ) -> Result<Extend, Error> {
     let n = tree.nearest(target);
-    let from = tree.nodes[n];
+    let from = tree.node(n);
     let mut d = target - from;
     let len = d.norm();
     let reaches = len <= step;
@@ -274,7 +284,7 @@ pub(super) fn search<T: Real, const N: usize, const C: usize>(
             lo[i] + (hi[i] - lo[i]) * s
         });
         if let Extend::Advanced(na) | Extend::Reached(na) = extend(ctx, &mut a, &u, p.extension)? {
-            let target = a.nodes[na];
+            let target = a.node(na);
             loop {
                 match extend(ctx, &mut b, &target, p.extension)? {
                     Extend::Trapped => break,
@@ -315,13 +325,13 @@ fn first_visible<T: Real, const N: usize, const C: usize>(
     let mut chain = [0u16; ESCAPE_TREE_CAPACITY];
     let mut k = 0;
     let mut i = ig;
-    loop {
-        chain[k] = i as u16;
+    while let Some(c) = chain.get_mut(k) {
+        *c = i as u16;
         k += 1;
-        if i == 0 || k >= ESCAPE_TREE_CAPACITY {
+        if i == 0 {
             break;
         }
-        i = tg.parent[i] as usize;
+        i = tg.parent_of(i);
     }
     // chain[k-1] is the goal; test from the goal backwards to ig, at most
     // VISIBILITY_TESTS segments in all (each certification costs up to
@@ -332,7 +342,7 @@ fn first_visible<T: Real, const N: usize, const C: usize>(
             break;
         }
         tests += 1;
-        let q = tg.nodes[chain[j] as usize];
+        let q = tg.node(chain.get(j).map_or(0, |&c| c as usize));
         if ctx.certify(start, &q)? >= T::one() {
             return Ok(q);
         }
@@ -340,10 +350,10 @@ fn first_visible<T: Real, const N: usize, const C: usize>(
     // Then the start tree from `is` back towards its root; its first node
     // after the root is certified from it.
     let mut i = is;
-    let mut last = ts.nodes[is];
+    let mut last = ts.node(is);
     while i != 0 {
-        let q = ts.nodes[i];
-        if ts.parent[i] == 0 {
+        let q = ts.node(i);
+        if ts.parent_of(i) == 0 {
             return Ok(q);
         }
         if tests < VISIBILITY_TESTS {
@@ -353,7 +363,7 @@ fn first_visible<T: Real, const N: usize, const C: usize>(
             }
         }
         last = q;
-        i = ts.parent[i] as usize;
+        i = ts.parent_of(i);
     }
     Ok(last)
 }

@@ -5,9 +5,12 @@
 # a bounded time, starting from its committed corpus (`<dir>/corpus/<target>/`) and its
 # regression inputs (`<dir>/regressions/<target>/`, inputs that once crashed).
 #
-#   scripts/fuzz.sh [--seconds N] [--update-corpus] [DIR ...]
+#   scripts/fuzz.sh [--seconds N | --runs N [--seed S]] [--update-corpus] [DIR ...]
 #
 # --seconds N       fuzzing time per target (default: $EAPF_FUZZ_SECONDS, else 60)
+# --runs N          instead: N inputs per target from a fixed seed (--seed, default 1), so
+#                   that a run explores the same inputs on every machine (what CI runs;
+#                   exploration by time finds different inputs on a faster or slower machine)
 # --update-corpus   keep what the run finds: merge it into the committed corpus
 #                   (`cargo fuzz cmin`); without it the committed corpus is read only
 # EAPF_FUZZ_MAX_LEN longest input libFuzzer makes (default 4096 bytes)
@@ -24,13 +27,17 @@ ROOT=$PWD
 CARGO_FUZZ_VERSION=0.13.2
 
 seconds=${EAPF_FUZZ_SECONDS:-60}
+runs=""
+seed=1
 update=0
 dirs=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
     --update-corpus) update=1; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1 (try --help)" >&2; exit 2 ;;
     *) dirs+=("$1"); shift ;;
   esac
@@ -63,10 +70,16 @@ for dir in "${dirs[@]}"; do
     fresh=$(mktemp -d)
     inputs=("$fresh" "$corpus")
     [ -d "$regressions" ] && inputs+=("$regressions")
-    echo "==== fuzz $dir $t: ${seconds} s"
+    if [ -n "$runs" ]; then
+      budget=(-runs="$runs" -seed="$seed")
+      echo "==== fuzz $dir $t: $runs inputs, seed $seed"
+    else
+      budget=(-max_total_time="$seconds")
+      echo "==== fuzz $dir $t: ${seconds} s"
+    fi
     log=$(mktemp)
     if (cd "$crate" && cargo +nightly fuzz run --fuzz-dir "$name" "$t" "${inputs[@]}" -- \
-          -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${EAPF_FUZZ_MAX_LEN:-4096}" -len_control=0 \
+          "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -max_len="${EAPF_FUZZ_MAX_LEN:-4096}" -len_control=0 \
           -print_final_stats=1 \
           >"$log" 2>&1); then
       grep -E '^(stat::number_of_executed_units|stat::new_units_added|Done)|DONE' "$log" | tail -4

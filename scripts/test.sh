@@ -39,8 +39,10 @@ step "firmware clippy"
 step "cargo test (workspace)"
 cargo test --workspace
 
-step "coverage-guided fuzzing (cargo-fuzz, nightly only; 30 s per target, scripts/fuzz.sh)"
-EAPF_FUZZ_SECONDS=${EAPF_FUZZ_SECONDS:-30} bash scripts/fuzz.sh
+step "coverage-guided fuzzing (cargo-fuzz + ASan, nightly only; corpus, regressions and 3000 seeded inputs per target, scripts/fuzz.sh)"
+# Fixed seed and input count: the same exploration on every machine. Longer
+# exploratory runs: scripts/fuzz.sh --seconds 600 (see ffi/fuzz/README.md).
+bash scripts/fuzz.sh --runs "${EAPF_FUZZ_RUNS:-3000}" --seed 1
 
 step "pytest (Python tests: Pinocchio, fmpy, firmware on QEMU, trajectories, C ABI)"
 "$PY" -m pytest -q tests

@@ -1444,6 +1444,10 @@ impl<T: Real, const N: usize> Recorder<T, N> {
         Ok(())
     }
 
+    /// Most waypoints interpolated between two planner steps (a project
+    /// bound on the cost of one step; 2²⁰).
+    const MAX_PIECES_PER_STEP: u32 = 1 << 20;
+
     fn observe(
         &mut self,
         w: Waypoint<T, N>,
@@ -1456,9 +1460,22 @@ impl<T: Real, const N: usize> Recorder<T, N> {
             let from = self.kept;
             let d = (w.q - from.q).norm();
             if d > self.spacing {
-                // ceil(d / spacing) pieces, each at most `spacing` long.
-                let mut pieces = 1u32;
-                while T::lit(f64::from(pieces)) * self.spacing < d && pieces < u32::MAX {
+                // ceil(d / spacing) pieces, each at most `spacing` long; a
+                // spacing so fine that one planner step needs more than
+                // Self::MAX_PIECES_PER_STEP of them is refused (bounded cost: found
+                // by the abi_calls fuzz target, a 1e-40 spacing counted to
+                // 2³² per step).
+                let ratio = (d / self.spacing).as_f64();
+                if ratio.is_nan() || ratio > f64::from(Self::MAX_PIECES_PER_STEP) {
+                    return Err(Error::CapacityExceeded(
+                        "waypoint spacing: more than 2^20 waypoints between two planner steps",
+                    ));
+                }
+                let mut pieces = (libm::ceil(ratio) as u32).max(1);
+                // Rounding in T: at most a few more.
+                while T::lit(f64::from(pieces)) * self.spacing < d
+                    && pieces < Self::MAX_PIECES_PER_STEP + 4
+                {
                     pieces += 1;
                 }
                 for i in 1..pieces {
@@ -1535,8 +1552,10 @@ pub fn plan<T: Real, const N: usize, const CAP: usize, const C: usize>(
 /// a full buffer) ends the plan with that error.
 ///
 /// # Errors
-/// [`Error::OutOfRange`] for a spacing that is not > 0; the errors of
-/// [`Planner::new`] and [`Planner::step`]; the sink's.
+/// [`Error::OutOfRange`] for a spacing that is not > 0;
+/// [`Error::CapacityExceeded`] when one planner step would need more than 2²⁰
+/// interpolated waypoints (a spacing far finer than the step; bounded cost);
+/// the errors of [`Planner::new`] and [`Planner::step`]; the sink's.
 #[allow(clippy::too_many_arguments)]
 pub fn plan_with<T: Real, const N: usize, const C: usize>(
     model: &ArmModel<T, N>,

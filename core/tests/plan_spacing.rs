@@ -150,3 +150,47 @@ fn a_full_buffer_is_a_capacity_error_not_a_thinner_path() {
         assert!(matches!(run(bad), Err(Error::OutOfRange(_))));
     }
 }
+
+/// A spacing far finer than a planner step is refused with a capacity error
+/// at the first long step, at bounded cost (it once counted to 2³² pieces per
+/// step: found by the `abi_calls` fuzz target), in both precisions.
+#[test]
+fn a_spacing_far_finer_than_a_step_is_refused_quickly() {
+    let model = gen3::<f64>();
+    let arm = gen3_capsules::<f64>();
+    let obstacles = paper_obstacles::<f64>().unwrap();
+    let mut count = 0usize;
+    let r = plan_with(
+        &model,
+        &arm,
+        &obstacles,
+        PlannerConfig::eapf(&model),
+        Goal::Joint(paper_goal()),
+        paper_start(),
+        1e-300,
+        |_| {
+            count += 1;
+            Ok(())
+        },
+    );
+    assert!(matches!(r, Err(Error::CapacityExceeded(_))), "{r:?}");
+    assert!(
+        count <= 2,
+        "refused before interpolating: {count} waypoints"
+    );
+
+    let model = gen3::<f32>();
+    let arm = gen3_capsules::<f32>();
+    let obstacles = paper_obstacles::<f32>().unwrap();
+    let r = plan_with(
+        &model,
+        &arm,
+        &obstacles,
+        PlannerConfig::eapf(&model),
+        Goal::Joint(paper_goal()),
+        paper_start(),
+        1e-40,
+        |_| Ok(()),
+    );
+    assert!(matches!(r, Err(Error::CapacityExceeded(_))), "{r:?}");
+}

@@ -242,10 +242,6 @@ def test_moving_obstacle_is_avoided_by_the_streaming_run(gen3):
         assert caps.clearance(model, run["q"][k], obs)["clearance"] > 0.0
 
 
-@pytest.mark.xfail(strict=False, reason="known discrepancy found at the end of the 2026-12-15 "
-                   "session: after the reach families and sampled escape landed, apf+escape "
-                   "succeeds on 7 scenes in Python's evaluate_plan and 2 in plan_benchmark; "
-                   "to be traced (variant tables of sim vs the package)")
 def test_benchmark_runs_equal_the_rust_benchmark(gen3, tmp_path):
     """plan_benchmark --json (Rust) and evaluate_plan (Python) on the same seeded scenes:
     the same success counts and the same clearance per scene, for every variant."""
@@ -261,6 +257,38 @@ def test_benchmark_runs_equal_the_rust_benchmark(gen3, tmp_path):
         assert sum(x["success"] for x in runs) == r["success"], name
         assert sum(x["stalled"] for x in runs) == r["stalled"], name
         assert np.allclose([x["min_clearance"] for x in runs], r["clearance"], rtol=0, atol=1e-12)
+
+
+def test_config_dicts_carry_every_core_field(gen3):
+    """The nested dict is lossless: every variant of the benchmark (which differ in the
+    escape kind, the goal factor and the fields) comes back from the core unchanged, as a
+    dict and through the dataclasses; the first-order scheme and the self-collision field
+    are in it too. (Before, escape.sampling was missing: a dict of the random-walk
+    variants silently planned with the sampled escape.)"""
+    model, _ = gen3
+    variants = eapf.planner_variants()
+    by_name = {n: c for n, _, c in variants}
+    assert by_name["apf+escape"]["escape"]["sampling"]["enabled"] is False
+    assert by_name["eapf (default)"]["escape"]["sampling"]["enabled"] is True
+    assert by_name["eapf+walk"]["escape"]["sampling"]["enabled"] is False
+    for name, _, cfg in variants:
+        assert eapf.planner_config(cfg, model) == cfg, name
+        assert eapf.PlannerConfig.from_dict(cfg).validated(model).to_dict() == cfg, name
+    first = eapf.planner_config({"first_order": {"command": "normalised_step"}}, model)
+    assert first["first_order"]["command"] == "normalised_step"
+    assert first["first_order"]["step"] > 0 and first["first_order"]["braking"] > 0
+    back = eapf.planner_config(eapf.PlannerConfig.from_dict(first).to_dict(), model)
+    assert back == first
+    vel = eapf.planner_config({"first_order": {"command": "velocity",
+                                               "attraction": "end_effector"}}, model)
+    assert vel["first_order"]["step"] is None and vel["first_order"]["attraction"] == "end_effector"
+    assert eapf.planner_config({"first_order": None}, model)["first_order"] is None
+    sc = eapf.planner_config({"self_collision": {"enabled": False}}, model)["self_collision"]
+    assert sc["enabled"] is False
+    with pytest.raises(eapf.OutOfRangeError, match="first_order.command"):
+        eapf.planner_config({"first_order": {"command": "teleport"}}, model)
+    with pytest.raises(eapf.OutOfRangeError, match="escape.sampling.tries"):
+        eapf.planner_config({"escape": {"sampling": {"tries": 3}}}, model)
 
 
 def test_planner_config_objects_and_bad_configs(gen3):

@@ -44,6 +44,9 @@ from ._eapf import (
 )
 from .config import (
     Escape,
+    FirstOrder,
+    SampledEscape,
+    SelfCollision,
     FieldParams,
     GoalFactor,
     OptimiserOptions,
@@ -59,6 +62,6 @@ __all__ = [
     "StepResult", "StepStatus", "Trajectory", "__version__", "closed_loop", "evaluate_plan",
     "optimise", "optimiser_defaults", "paper_scene", "plan", "planner_config",
     "planner_preset", "planner_variants", "random_scenes", "trajectory_limits_preset",
-    "Escape", "FieldParams", "GoalFactor", "OptimiserOptions", "PlannerConfig", "PlantConfig",
+    "Escape", "FieldParams", "FirstOrder", "SampledEscape", "SelfCollision", "GoalFactor", "OptimiserOptions", "PlannerConfig", "PlantConfig",
     "TrajectoryLimits", "errors",
 ] + errors.__all__

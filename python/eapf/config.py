@@ -18,6 +18,9 @@ __all__ = [
     "FieldParams",
     "GoalFactor",
     "Escape",
+    "SampledEscape",
+    "SelfCollision",
+    "FirstOrder",
     "PlannerConfig",
     "TrajectoryLimits",
     "OptimiserOptions",
@@ -56,8 +59,22 @@ class GoalFactor:
 
 
 @dataclass
+class SampledEscape:
+    """The sampled escape (``eapf_core::planner::SampledEscape``, docs/reach.md): a
+    bounded bidirectional tree over certified segments gives the sub-goals."""
+
+    enabled: bool  #: False: the random-walk escape (sub-goal in a random direction)
+    clearance: float  #: clearance every certified segment keeps, m
+    extension: float  #: longest tree extension, rad
+    iterations: int  #: samples per search
+    acceleration: float  #: along a followed segment, rad/s² (largest joint)
+    walk_budget: int  #: steps one escape may follow sampled sub-goals
+
+
+@dataclass
 class Escape:
-    """Random-walk escape from local minima."""
+    """Escape from local minima: stall detection, the random walk and the sampled
+    search."""
 
     enabled: bool
     stall_speed: float  #: rad/s
@@ -68,6 +85,29 @@ class Escape:
     walk_steps: int
     max_escapes: int
     seed: int  #: seed of the deterministic escape directions
+    sampling: SampledEscape
+
+
+@dataclass
+class SelfCollision:
+    """Repulsion between the arm's own capsules (``eapf_core::planner::SelfCollisionField``)."""
+
+    enabled: bool
+    influence: float  #: influence distance, m
+
+
+@dataclass
+class FirstOrder:
+    """The first-order scheme (``eapf_core::planner::FirstOrder``; docs/e-apf.md §1.2):
+    the field commands the joint velocity instead of accelerating a virtual mass."""
+
+    command: str  #: "velocity" (v = F/m) or "normalised_step" (η rad per tick)
+    step: Optional[float]  #: η, rad per tick ("normalised_step" only)
+    braking: Optional[float]  #: braking distance ρ_b, rad or m ("normalised_step" only)
+    attraction: str  #: "joint" or "end_effector"
+    attractive_velocity_term: bool
+    repulsive_velocity_term: bool
+    difference: str  #: "per_tick" or "per_second"
 
 
 @dataclass
@@ -81,6 +121,8 @@ class PlannerConfig:
     velocity_sign: str  #: "paper_literal" (the paper's printed sign) or "inertia"
     goal_factor: GoalFactor
     escape: Escape
+    self_collision: SelfCollision
+    first_order: Optional[FirstOrder]  #: None: the second-order scheme (the default)
     virtual_mass: float  #: m_v
     damping_ratio: float  #: ζ
     dt: float  #: planner step, s of virtual time
@@ -95,10 +137,15 @@ class PlannerConfig:
     def from_dict(cls, d: Dict[str, Any]) -> "PlannerConfig":
         d = dict(d)
         d.pop("preset", None)
+        escape = dict(d.pop("escape"))
+        escape["sampling"] = SampledEscape(**escape["sampling"])
+        first_order = d.pop("first_order")
         return cls(
             field=FieldParams(**d.pop("field")),
             goal_factor=GoalFactor(**d.pop("goal_factor")),
-            escape=Escape(**d.pop("escape")),
+            escape=Escape(**escape),
+            self_collision=SelfCollision(**d.pop("self_collision")),
+            first_order=None if first_order is None else FirstOrder(**first_order),
             velocity_limit=list(d.pop("velocity_limit")),
             **d,
         )

@@ -11,8 +11,9 @@ use crate::{any_dof, dispatch};
 use eapf_core::collision::Contact;
 use eapf_core::field::FieldParams;
 use eapf_core::planner::{
-    plan as core_plan, Goal, Outcome as CoreOutcome, Planner as CorePlanner, PlannerConfig,
-    PlannerSnapshot, StepStatus as CoreStatus, VelocityTermSign,
+    plan as core_plan, AttractionPoint, FirstOrder, FirstOrderCommand, Goal, IntegrationScheme,
+    Outcome as CoreOutcome, Planner as CorePlanner, PlannerConfig, PlannerSnapshot,
+    StepStatus as CoreStatus, VelocityDifference, VelocityTermSign,
 };
 use eapf_core::ArmModel;
 use nalgebra::SVector;
@@ -84,7 +85,24 @@ pub fn config_dict<'py, const N: usize>(
     e.set_item("walk_steps", x.walk_steps)?;
     e.set_item("max_escapes", x.max_escapes)?;
     e.set_item("seed", x.seed)?;
+    let sm = PyDict::new(py);
+    let y = &x.sampling;
+    sm.set_item("enabled", y.enabled)?;
+    sm.set_item("clearance", y.clearance)?;
+    sm.set_item("extension", y.extension)?;
+    sm.set_item("iterations", y.iterations)?;
+    sm.set_item("acceleration", y.acceleration)?;
+    sm.set_item("walk_budget", y.walk_budget)?;
+    e.set_item("sampling", sm)?;
+    let sc = PyDict::new(py);
+    sc.set_item("enabled", c.self_collision.enabled)?;
+    sc.set_item("influence", c.self_collision.influence)?;
     let d = PyDict::new(py);
+    d.set_item("self_collision", sc)?;
+    match &c.scheme {
+        IntegrationScheme::SecondOrder => d.set_item("first_order", py.None())?,
+        IntegrationScheme::FirstOrder(f) => d.set_item("first_order", first_order_dict(py, f)?)?,
+    }
     d.set_item("field", field)?;
     d.set_item("velocity_sign", sign_name(c.velocity_sign))?;
     d.set_item("goal_factor", g)?;
@@ -102,6 +120,125 @@ pub fn config_dict<'py, const N: usize>(
     d.set_item("collision_margin", c.collision_margin)?;
     d.set_item("max_steps", c.max_steps)?;
     Ok(d)
+}
+
+/// The first-order scheme's settings (`first_order` of the configuration;
+/// `None` there is the second-order scheme).
+fn first_order_dict<'py>(py: Python<'py>, f: &FirstOrder<f64>) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    match f.command {
+        FirstOrderCommand::Velocity => {
+            d.set_item("command", "velocity")?;
+            d.set_item("step", py.None())?;
+            d.set_item("braking", py.None())?;
+        }
+        FirstOrderCommand::NormalisedStep { step, braking } => {
+            d.set_item("command", "normalised_step")?;
+            d.set_item("step", step)?;
+            d.set_item("braking", braking)?;
+        }
+    }
+    d.set_item(
+        "attraction",
+        match f.attraction {
+            AttractionPoint::Joint => "joint",
+            AttractionPoint::EndEffector => "end_effector",
+        },
+    )?;
+    d.set_item("attractive_velocity_term", f.attractive_velocity_term)?;
+    d.set_item("repulsive_velocity_term", f.repulsive_velocity_term)?;
+    d.set_item(
+        "difference",
+        match f.difference {
+            VelocityDifference::PerTick => "per_tick",
+            VelocityDifference::PerSecond => "per_second",
+        },
+    )?;
+    Ok(d)
+}
+
+/// Applies a (partial) `first_order` dict to `f`.
+fn apply_first_order(f: &mut FirstOrder<f64>, d: &Bound<'_, PyDict>) -> PyResult<()> {
+    let (mut step, mut braking) = match f.command {
+        FirstOrderCommand::NormalisedStep { step, braking } => (Some(step), Some(braking)),
+        FirstOrderCommand::Velocity => (None, None),
+    };
+    let mut command: Option<String> = None;
+    for (k, v) in d.iter() {
+        let k: String = k.extract()?;
+        match k.as_str() {
+            "command" => command = Some(num(&v, &k)?),
+            "step" => {
+                step = if v.is_none() {
+                    None
+                } else {
+                    Some(num(&v, &k)?)
+                }
+            }
+            "braking" => {
+                braking = if v.is_none() {
+                    None
+                } else {
+                    Some(num(&v, &k)?)
+                }
+            }
+            "attraction" => {
+                let a: String = num(&v, &k)?;
+                f.attraction = match a.as_str() {
+                    "joint" => AttractionPoint::Joint,
+                    "end_effector" => AttractionPoint::EndEffector,
+                    _ => {
+                        return Err(errors::out_of_range(format!(
+                            "first_order.attraction: '{a}' is not 'joint' or 'end_effector'"
+                        )))
+                    }
+                };
+            }
+            "attractive_velocity_term" => f.attractive_velocity_term = num(&v, &k)?,
+            "repulsive_velocity_term" => f.repulsive_velocity_term = num(&v, &k)?,
+            "difference" => {
+                let x: String = num(&v, &k)?;
+                f.difference = match x.as_str() {
+                    "per_tick" => VelocityDifference::PerTick,
+                    "per_second" => VelocityDifference::PerSecond,
+                    _ => {
+                        return Err(errors::out_of_range(format!(
+                            "first_order.difference: '{x}' is not 'per_tick' or 'per_second'"
+                        )))
+                    }
+                };
+            }
+            _ => return Err(unknown("first_order.", &k)),
+        }
+    }
+    let command = command.unwrap_or_else(|| {
+        match f.command {
+            FirstOrderCommand::Velocity => "velocity",
+            FirstOrderCommand::NormalisedStep { .. } => "normalised_step",
+        }
+        .to_string()
+    });
+    f.command = match command.as_str() {
+        "velocity" => FirstOrderCommand::Velocity,
+        "normalised_step" => {
+            // Unset values: the core's normalised-step defaults.
+            // (NaN, refused by validation, never taken.)
+            let (step0, braking0) = match FirstOrder::<f64>::normalised_step().command {
+                FirstOrderCommand::NormalisedStep { step, braking } => (step, braking),
+                FirstOrderCommand::Velocity => (f64::NAN, f64::NAN),
+            };
+            FirstOrderCommand::NormalisedStep {
+                step: step.unwrap_or(step0),
+                braking: braking.unwrap_or(braking0),
+            }
+        }
+        _ => {
+            return Err(errors::out_of_range(format!(
+                "first_order.command: '{command}' is not 'velocity' or 'normalised_step'"
+            )))
+        }
+    };
+    Ok(())
 }
 
 fn as_dict<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyDict>> {
@@ -202,8 +339,45 @@ pub fn config_from<const N: usize>(
                         "walk_steps" => e.walk_steps = num(&ev, &ek)?,
                         "max_escapes" => e.max_escapes = num(&ev, &ek)?,
                         "seed" => e.seed = num(&ev, &ek)?,
+                        "sampling" => {
+                            let sm = &mut e.sampling;
+                            for (sk, sv) in as_dict(&ev, "escape.sampling")?.iter() {
+                                let sk: String = sk.extract()?;
+                                match sk.as_str() {
+                                    "enabled" => sm.enabled = num(&sv, &sk)?,
+                                    "clearance" => sm.clearance = num(&sv, &sk)?,
+                                    "extension" => sm.extension = num(&sv, &sk)?,
+                                    "iterations" => sm.iterations = num(&sv, &sk)?,
+                                    "acceleration" => sm.acceleration = num(&sv, &sk)?,
+                                    "walk_budget" => sm.walk_budget = num(&sv, &sk)?,
+                                    _ => return Err(unknown("escape.sampling.", &sk)),
+                                }
+                            }
+                        }
                         _ => return Err(unknown("escape.", &ek)),
                     }
+                }
+            }
+            "self_collision" => {
+                for (sk, sv) in as_dict(&v, "self_collision")?.iter() {
+                    let sk: String = sk.extract()?;
+                    match sk.as_str() {
+                        "enabled" => c.self_collision.enabled = num(&sv, &sk)?,
+                        "influence" => c.self_collision.influence = num(&sv, &sk)?,
+                        _ => return Err(unknown("self_collision.", &sk)),
+                    }
+                }
+            }
+            "first_order" => {
+                if v.is_none() {
+                    c.scheme = IntegrationScheme::SecondOrder;
+                } else {
+                    let mut f = match c.scheme {
+                        IntegrationScheme::FirstOrder(f) => f,
+                        IntegrationScheme::SecondOrder => FirstOrder::normalised_step(),
+                    };
+                    apply_first_order(&mut f, &as_dict(&v, "first_order")?)?;
+                    c.scheme = IntegrationScheme::FirstOrder(f);
                 }
             }
             "velocity_sign" => {

@@ -993,8 +993,14 @@ impl Instance {
             for e in 0..v.len {
                 let x = values.reals[v.slot + e];
                 let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
-                let lo = min.as_ref().filter(|_| settable).map_or(f64::NEG_INFINITY, |m| m[e]);
-                let hi = max.as_ref().filter(|_| settable).map_or(f64::INFINITY, |m| m[e]);
+                let lo = min
+                    .as_ref()
+                    .filter(|_| settable)
+                    .map_or(f64::NEG_INFINITY, |m| m[e]);
+                let hi = max
+                    .as_ref()
+                    .filter(|_| settable)
+                    .map_or(f64::INFINITY, |m| m[e]);
                 if !x.is_finite() || x < lo || x > hi {
                     return Err(format!(
                         "FMU state: {} = {x} is not a value of the variable (finite, in [{lo}, {hi}])",

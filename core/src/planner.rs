@@ -1551,6 +1551,12 @@ pub fn plan<T: Real, const N: usize, const CAP: usize, const C: usize>(
 /// segment (times interpolated). A sink that returns an error (for example
 /// a full buffer) ends the plan with that error.
 ///
+/// Obstacles with a velocity move along it on the planner's clock: step `k`
+/// sees them where they are at `t = k·dt` (the waypoints' `t`), so the path
+/// and its timing belong together. A tracker that retimes the path (the
+/// trajectory optimiser) must re-check the executed timing against the
+/// motion (`eapf-trajopt`'s time-aware `PathChecker`).
+///
 /// # Errors
 /// [`Error::OutOfRange`] for a spacing that is not > 0;
 /// [`Error::CapacityExceeded`] when one planner step would need more than 2²⁰
@@ -1570,6 +1576,13 @@ pub fn plan_with<T: Real, const N: usize, const C: usize>(
     if !(spacing.finite() && spacing > T::zero()) {
         return Err(Error::OutOfRange("waypoint spacing must be > 0"));
     }
+    if obstacles.len() > MAX_OBSTACLES {
+        return Err(Error::CapacityExceeded("planner obstacles"));
+    }
+    // Moving obstacles move on the planner's clock: step k sees each obstacle
+    // where it is at t = k·dt (advanced from t = 0, so no drift accumulates).
+    let moving = obstacles.iter().any(|o| *o.velocity() != Vector3::zeros());
+    let mut now: heapless::Vec<Obstacle<T>, MAX_OBSTACLES> = heapless::Vec::new();
     let mut planner = Planner::new(model, config, goal, q0)?;
     let mut summary = PlanSummary {
         outcome: Outcome::StepBudgetExhausted,
@@ -1588,7 +1601,17 @@ pub fn plan_with<T: Real, const N: usize, const C: usize>(
         &mut sink,
     )?;
     for _ in 0..config.max_steps {
-        let out = planner.step(model, arm, obstacles)?;
+        let seen = if moving {
+            now.clear();
+            for o in obstacles {
+                // Capacity checked above.
+                let _ = now.push(o.advanced(planner.time())?);
+            }
+            &now[..]
+        } else {
+            obstacles
+        };
+        let out = planner.step(model, arm, seen)?;
         summary.min_clearance = summary.min_clearance.min(out.min_clearance);
         summary.peak_speed = summary.peak_speed.max(out.qd.amax());
         let done = match out.status {

@@ -1103,6 +1103,11 @@ pub unsafe extern "C" fn eapf_planner_get_state(
 /// goal are checked first: `EAPF_ERR_START_IN_COLLISION` /
 /// `EAPF_ERR_GOAL_IN_COLLISION` when closer than `config.collision_margin` to
 /// an obstacle, the table or the arm itself.
+/// Obstacles with a velocity move along it on the planner's clock while it
+/// plans (step k sees them at t = k·dt, the rows' `t`): the path is clear of
+/// them at its own timing. A caller that retimes the path must re-check the
+/// new timing against the motion; the streaming planner
+/// (`eapf_planner_step` + `eapf_scene_advance`) handles motion step by step.
 /// `result` gets the outcome and figures.
 #[no_mangle]
 pub unsafe extern "C" fn eapf_planner_plan_path(

@@ -11,7 +11,7 @@ use eapf_core::planner::{plan_with, Goal, Outcome, PlannerConfig};
 use eapf_core::plant::{Plant, PlantConfig};
 use eapf_core::tracking::TrajectoryTracker;
 use eapf_core::{Error, Payload};
-use eapf_trajopt::{optimise, Limits, Options, Solution, MAX_CONTROL_POINTS};
+use eapf_trajopt::{optimise, Limits, Options, Solution, TimedChecker, MAX_CONTROL_POINTS};
 use nalgebra::{SVector, Vector3};
 use std::time::Instant;
 
@@ -56,9 +56,13 @@ pub struct PlannedMotion {
     pub optimisation_time: f64,
 }
 
-/// Plans `scene` (static obstacles at t = 0) with `planner`, then optimises the
-/// path under `limits` with `options` (the trajectory is re-checked against
-/// the obstacles with the whole-arm capsules).
+/// Plans `scene` with `planner`, then optimises the path under `limits` with
+/// `options`; the trajectory is re-checked against the obstacles with the
+/// whole-arm capsules. Moving obstacles move on the planner's clock while it
+/// plans, and the optimised trajectory, which keeps the path but not its
+/// timing, is re-checked at its own times against the obstacles where they
+/// are then; a trajectory that would collide is refused
+/// ([`PipelineError::Core`] with `Infeasible`), never returned.
 pub fn plan_and_optimise(
     model: &ArmModel<f64, 7>,
     scene: &Scene,
@@ -94,17 +98,29 @@ pub fn plan_and_optimise(
     }
     let mut data = ArmData::new();
     let obstacles = scene.obstacles.clone();
-    let mut checker = |q: &[f64; 7]| -> Result<f64, Error> {
-        Ok(clearance(
-            model,
-            &arm,
-            &mut data,
-            &SVector::from(*q),
-            &obstacles,
-        ))
-    };
+    let moving = obstacles.iter().any(|o| *o.velocity() != Vector3::zeros());
     let t1 = Instant::now();
-    let solution = optimise(&path, limits, options, &mut checker)?;
+    let solution = if moving {
+        let mut now = obstacles.clone();
+        let mut checker = TimedChecker(|t: f64, q: &[f64; 7]| -> Result<f64, Error> {
+            for (n, o) in now.iter_mut().zip(&obstacles) {
+                *n = o.advanced(t)?;
+            }
+            Ok(clearance(model, &arm, &mut data, &SVector::from(*q), &now))
+        });
+        optimise(&path, limits, options, &mut checker)?
+    } else {
+        let mut checker = |q: &[f64; 7]| -> Result<f64, Error> {
+            Ok(clearance(
+                model,
+                &arm,
+                &mut data,
+                &SVector::from(*q),
+                &obstacles,
+            ))
+        };
+        optimise(&path, limits, options, &mut checker)?
+    };
     Ok(PlannedMotion {
         path,
         planner_steps: p.steps,

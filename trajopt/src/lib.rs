@@ -252,10 +252,42 @@ impl Options {
 }
 
 /// Whole-arm clearance of a configuration (m; negative inside an obstacle).
-/// Closures `FnMut(&[f64; N]) -> Result<f64, Error>` implement it.
+/// Closures `FnMut(&[f64; N]) -> Result<f64, Error>` implement it for static
+/// obstacles; [`TimedChecker`] for obstacles that move.
 pub trait PathChecker<const N: usize> {
     /// Clearance at joint configuration `q` (rad).
     fn clearance(&mut self, q: &[f64; N]) -> Result<f64, Error>;
+    /// Clearance at `q` when the trajectory is there at time `t` (s from its
+    /// start). Default: [`PathChecker::clearance`] (static obstacles).
+    fn clearance_at(&mut self, t: f64, q: &[f64; N]) -> Result<f64, Error> {
+        let _ = t;
+        self.clearance(q)
+    }
+    /// Whether the clearance depends on time (moving obstacles). The input
+    /// path's waypoints are then not checked on their own (their timing is
+    /// the planner's clock, which the optimiser does not keep); the executed
+    /// trajectory is checked at its own times, as always.
+    fn time_varying(&self) -> bool {
+        false
+    }
+}
+
+/// A checker of moving obstacles: `FnMut(t, q) -> clearance`, `t` in s from
+/// the trajectory's start (the obstacles where they are at `t`).
+pub struct TimedChecker<F>(pub F);
+
+impl<const N: usize, F: FnMut(f64, &[f64; N]) -> Result<f64, Error>> PathChecker<N>
+    for TimedChecker<F>
+{
+    fn clearance(&mut self, q: &[f64; N]) -> Result<f64, Error> {
+        (self.0)(0.0, q)
+    }
+    fn clearance_at(&mut self, t: f64, q: &[f64; N]) -> Result<f64, Error> {
+        (self.0)(t, q)
+    }
+    fn time_varying(&self) -> bool {
+        true
+    }
 }
 
 impl<const N: usize, F: FnMut(&[f64; N]) -> Result<f64, Error>> PathChecker<N> for F {
@@ -336,7 +368,12 @@ pub fn optimise<const N: usize, C: PathChecker<N> + ?Sized>(
             ));
         }
     }
-    for p in &jp.points {
+    let static_points = if checker.time_varying() {
+        &jp.points[..0]
+    } else {
+        &jp.points[..]
+    };
+    for p in static_points {
         let c = checker.clearance(p)?;
         if c.is_nan() {
             return Err(Error::NonFinite("checker clearance"));
@@ -601,13 +638,14 @@ fn finish<const N: usize, C: PathChecker<N> + ?Sized>(
     let mut peak_acceleration = [0.0f64; N];
     let mut min_clearance = f64::INFINITY;
     for k in 0..=samples {
-        let s = traj.evaluate(t * k as f64 / samples as f64)?;
+        let tk = t * k as f64 / samples as f64;
+        let s = traj.evaluate(tk)?;
         for j in 0..N {
             peak_velocity[j] = peak_velocity[j].max(s.qd[j].abs());
             peak_acceleration[j] = peak_acceleration[j].max(s.qdd[j].abs());
         }
         let q: [f64; N] = s.q.into();
-        let c = checker.clearance(&q)?;
+        let c = checker.clearance_at(tk, &q)?;
         if c.is_nan() {
             return Err(Error::NonFinite("checker clearance"));
         }

@@ -25,8 +25,13 @@ from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmi_harness import Slave, Slave3  # noqa: E402  (scripts/fmi_harness.py)
 
 OK, WARNING = 0, 1
-PLANT = {"q0", "qd0", "payload_mass", "payload_com", "viscous_friction", "coulomb_friction",
-         "coulomb_velocity", "max_step"}
+PLANT = {"q0", "qd0", "payload_mass", "payload_com", "payload_inertia", "viscous_friction",
+         "coulomb_friction", "coulomb_velocity", "max_step"}
+# Elements whose valid values are coupled: an inertia is a rigid body's only when positive
+# definite with principal moments obeying the triangle inequality, so its elements at their
+# separate extremes are no inertia at all (refused with the reason, fmu/tests/payload_integral.rs).
+# Valid inertias at the extremes are cased in test_payload_inertia_at_valid_extremes.
+COUPLED = {"model_payload_inertia"}
 
 
 def cases(md):
@@ -37,7 +42,7 @@ def cases(md):
             groups.setdefault(v.name.split("[")[0], []).append(v)
     out = []
     for base, vs in groups.items():
-        if base in PLANT:
+        if base in PLANT or base in COUPLED:
             continue
         for which in ("min", "max"):
             values = {}
@@ -114,3 +119,31 @@ def test_fmi3_every_parameter_at_its_declared_extremes(fmu_dir, tmp_path, model)
             pytest.fail(f"{label}: {e}: {s.errors()}")
         finally:
             s.fmu.freeInstance()
+
+
+@pytest.mark.parametrize("inertia", [
+    [10.0, 10.0, 10.0, 0.0, 0.0, 0.0],       # largest moments, principal axes = end-effector axes
+    [10.0, 10.0, 10.0, -5.0, -5.0, -5.0],    # negative products (a body rotated in the frame)
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],          # point mass
+])
+def test_payload_inertia_at_valid_extremes(fmu_dir, tmp_path, inertia):
+    """The controller's payload at the largest declared mass with inertias at the declared
+    extremes that are a rigid body's: initialises and steps with finite outputs."""
+    path = fmu_dir / "Gen3Controller.fmu"
+    md = read_model_description(str(path))
+    outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    values = {"model_payload_mass": 20.0}
+    values.update({f"model_payload_inertia[{i + 1}]": x for i, x in enumerate(inertia)})
+    s = Slave(path, tmp_path / "inertia", "bounds")
+    try:
+        s.set(values)
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+        exit_status = s.fmu.fmi2ExitInitializationMode(s.fmu.component)
+        check_case(s, lambda: s.fmu.getInteger([s.vr["status"]])[0], exit_status,
+                   lambda: [m for st, _, m in s.messages if st == WARNING], str(inertia))
+        for k in range(20):
+            s.fmu.doStep(k * 1e-3, 1e-3)
+        assert np.isfinite(s.fmu.getReal(s.refs(outs))).all()
+    finally:
+        s.fmu.freeInstance()

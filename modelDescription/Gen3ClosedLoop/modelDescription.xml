@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Gen3ClosedLoop" guid="{34f97bab-94bd-51d6-b146-837d7a7c0c84}" description="Kinova Gen3 under E-APF planning and computed-torque control in one block: controller (Gen3Controller) and plant (Gen3Plant) at a fixed control period" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Gen3ClosedLoop" guid="{65657ec3-84d6-52aa-b054-b19d6e284638}" description="Kinova Gen3 under E-APF planning and computed-torque control in one block: controller (Gen3Controller) and plant (Gen3Plant) at a fixed control period" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Gen3ClosedLoop" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -34,6 +34,15 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -525,527 +534,603 @@
       <Real unit="rad" min="0" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="obstacle1_kind" valueReference="120" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="2"/>
+    <ScalarVariable name="model_payload_mass" valueReference="120" description="Payload mass the controller&apos;s model assumes (computed torque compensates it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="obstacle1_exempt_capsules" valueReference="121" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="511" start="0"/>
+    <ScalarVariable name="model_payload_com[1]" valueReference="121" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="obstacle1_radius" valueReference="122" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    <ScalarVariable name="model_payload_com[2]" valueReference="122" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="obstacle1_half_length" valueReference="123" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    <ScalarVariable name="model_payload_com[3]" valueReference="123" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="obstacle1_half_extents[1]" valueReference="124" description="Obstacle 1 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[1]" valueReference="124" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="obstacle1_half_extents[2]" valueReference="125" description="Obstacle 1 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[2]" valueReference="125" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="obstacle1_half_extents[3]" valueReference="126" description="Obstacle 1 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[3]" valueReference="126" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="obstacle1_position0[1]" valueReference="127" description="Obstacle 1 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="model_payload_inertia[4]" valueReference="127" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="obstacle1_position0[2]" valueReference="128" description="Obstacle 1 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.7"/>
+    <ScalarVariable name="model_payload_inertia[5]" valueReference="128" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="obstacle1_position0[3]" valueReference="129" description="Obstacle 1 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.9"/>
+    <ScalarVariable name="model_payload_inertia[6]" valueReference="129" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="obstacle1_orientation0[1]" valueReference="130" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="integral_action" valueReference="130" description="Computed torque with integral action and anti-windup (off: the paper&apos;s PD law)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="obstacle1_orientation0[2]" valueReference="131" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="ki" valueReference="131" description="Integral gain (stable with an exact model when ki &lt; kd kp; start kp kd / 20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s3" min="0" max="100000" start="27.439999999999998"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="obstacle1_orientation0[3]" valueReference="132" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="integral_limit" valueReference="132" description="Anti-windup bound on the integral of the joint error per joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s" min="1e-9" max="1000" start="2"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="obstacle1_velocity0[1]" valueReference="133" description="Obstacle 1 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle1_kind" valueReference="133" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="2"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="obstacle1_velocity0[2]" valueReference="134" description="Obstacle 1 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 136 -->
-    <ScalarVariable name="obstacle1_velocity0[3]" valueReference="135" description="Obstacle 1 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 137 -->
-    <ScalarVariable name="obstacle2_kind" valueReference="136" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="1"/>
-    </ScalarVariable>
-    <!-- index 138 -->
-    <ScalarVariable name="obstacle2_exempt_capsules" valueReference="137" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_exempt_capsules" valueReference="134" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="obstacle1_radius" valueReference="135" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="obstacle1_half_length" valueReference="136" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="obstacle1_half_extents[1]" valueReference="137" description="Obstacle 1 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="obstacle2_radius" valueReference="138" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.1"/>
+    <ScalarVariable name="obstacle1_half_extents[2]" valueReference="138" description="Obstacle 1 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="obstacle2_half_length" valueReference="139" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_half_extents[3]" valueReference="139" description="Obstacle 1 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="obstacle2_half_extents[1]" valueReference="140" description="Obstacle 2 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="obstacle2_half_extents[2]" valueReference="141" description="Obstacle 2 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="obstacle2_half_extents[3]" valueReference="142" description="Obstacle 2 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="obstacle2_position0[1]" valueReference="143" description="Obstacle 2 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_position0[1]" valueReference="140" description="Obstacle 1 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="obstacle1_position0[2]" valueReference="141" description="Obstacle 1 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.7"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="obstacle1_position0[3]" valueReference="142" description="Obstacle 1 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.9"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="obstacle1_orientation0[1]" valueReference="143" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="obstacle2_position0[2]" valueReference="144" description="Obstacle 2 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.3"/>
+    <ScalarVariable name="obstacle1_orientation0[2]" valueReference="144" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="obstacle2_position0[3]" valueReference="145" description="Obstacle 2 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="1"/>
+    <ScalarVariable name="obstacle1_orientation0[3]" valueReference="145" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="obstacle2_orientation0[1]" valueReference="146" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[1]" valueReference="146" description="Obstacle 1 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="obstacle2_orientation0[2]" valueReference="147" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[2]" valueReference="147" description="Obstacle 1 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="obstacle2_orientation0[3]" valueReference="148" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[3]" valueReference="148" description="Obstacle 1 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="obstacle2_velocity0[1]" valueReference="149" description="Obstacle 2 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="obstacle2_velocity0[2]" valueReference="150" description="Obstacle 2 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="obstacle2_velocity0[3]" valueReference="151" description="Obstacle 2 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="obstacle3_kind" valueReference="152" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle2_kind" valueReference="149" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="obstacle3_exempt_capsules" valueReference="153" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 151 -->
+    <ScalarVariable name="obstacle2_exempt_capsules" valueReference="150" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
-    <!-- index 155 -->
-    <ScalarVariable name="obstacle3_radius" valueReference="154" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 152 -->
+    <ScalarVariable name="obstacle2_radius" valueReference="151" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.1"/>
     </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="obstacle2_half_length" valueReference="152" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="obstacle2_half_extents[1]" valueReference="153" description="Obstacle 2 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="obstacle2_half_extents[2]" valueReference="154" description="Obstacle 2 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="obstacle3_half_length" valueReference="155" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle2_half_extents[3]" valueReference="155" description="Obstacle 2 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="obstacle3_half_extents[1]" valueReference="156" description="Obstacle 3 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[1]" valueReference="156" description="Obstacle 2 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="obstacle3_half_extents[2]" valueReference="157" description="Obstacle 3 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[2]" valueReference="157" description="Obstacle 2 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.3"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="obstacle3_half_extents[3]" valueReference="158" description="Obstacle 3 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[3]" valueReference="158" description="Obstacle 2 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="obstacle3_position0[1]" valueReference="159" description="Obstacle 3 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="-0.3"/>
+    <ScalarVariable name="obstacle2_orientation0[1]" valueReference="159" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="obstacle3_position0[2]" valueReference="160" description="Obstacle 3 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.1"/>
+    <ScalarVariable name="obstacle2_orientation0[2]" valueReference="160" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="obstacle3_position0[3]" valueReference="161" description="Obstacle 3 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="1.1"/>
+    <ScalarVariable name="obstacle2_orientation0[3]" valueReference="161" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="obstacle3_orientation0[1]" valueReference="162" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[1]" valueReference="162" description="Obstacle 2 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="obstacle3_orientation0[2]" valueReference="163" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[2]" valueReference="163" description="Obstacle 2 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="obstacle3_orientation0[3]" valueReference="164" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[3]" valueReference="164" description="Obstacle 2 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="obstacle3_velocity0[1]" valueReference="165" description="Obstacle 3 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle3_kind" valueReference="165" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="obstacle3_velocity0[2]" valueReference="166" description="Obstacle 3 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 168 -->
-    <ScalarVariable name="obstacle3_velocity0[3]" valueReference="167" description="Obstacle 3 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 169 -->
-    <ScalarVariable name="obstacle4_kind" valueReference="168" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="0"/>
-    </ScalarVariable>
-    <!-- index 170 -->
-    <ScalarVariable name="obstacle4_exempt_capsules" valueReference="169" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_exempt_capsules" valueReference="166" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="obstacle3_radius" valueReference="167" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="obstacle3_half_length" valueReference="168" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="obstacle3_half_extents[1]" valueReference="169" description="Obstacle 3 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="obstacle4_radius" valueReference="170" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_half_extents[2]" valueReference="170" description="Obstacle 3 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="obstacle4_half_length" valueReference="171" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_half_extents[3]" valueReference="171" description="Obstacle 3 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="obstacle4_half_extents[1]" valueReference="172" description="Obstacle 4 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[1]" valueReference="172" description="Obstacle 3 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="-0.3"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="obstacle4_half_extents[2]" valueReference="173" description="Obstacle 4 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[2]" valueReference="173" description="Obstacle 3 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.1"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="obstacle4_half_extents[3]" valueReference="174" description="Obstacle 4 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[3]" valueReference="174" description="Obstacle 3 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="1.1"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="obstacle4_position0[1]" valueReference="175" description="Obstacle 4 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle3_orientation0[1]" valueReference="175" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="obstacle4_position0[2]" valueReference="176" description="Obstacle 4 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle3_orientation0[2]" valueReference="176" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="obstacle4_position0[3]" valueReference="177" description="Obstacle 4 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="-10"/>
+    <ScalarVariable name="obstacle3_orientation0[3]" valueReference="177" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="obstacle4_orientation0[1]" valueReference="178" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[1]" valueReference="178" description="Obstacle 3 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="obstacle4_orientation0[2]" valueReference="179" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[2]" valueReference="179" description="Obstacle 3 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="obstacle4_orientation0[3]" valueReference="180" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[3]" valueReference="180" description="Obstacle 3 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="obstacle4_velocity0[1]" valueReference="181" description="Obstacle 4 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_kind" valueReference="181" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="obstacle4_velocity0[2]" valueReference="182" description="Obstacle 4 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_exempt_capsules" valueReference="182" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="obstacle4_velocity0[3]" valueReference="183" description="Obstacle 4 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_radius" valueReference="183" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="obstacle5_kind" valueReference="184" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="5"/>
+    <ScalarVariable name="obstacle4_half_length" valueReference="184" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="obstacle5_exempt_capsules" valueReference="185" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="511" start="3"/>
+    <ScalarVariable name="obstacle4_half_extents[1]" valueReference="185" description="Obstacle 4 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="obstacle5_radius" valueReference="186" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle4_half_extents[2]" valueReference="186" description="Obstacle 4 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="obstacle5_half_length" valueReference="187" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle4_half_extents[3]" valueReference="187" description="Obstacle 4 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="obstacle5_half_extents[1]" valueReference="188" description="Obstacle 5 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[1]" valueReference="188" description="Obstacle 4 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="obstacle5_half_extents[2]" valueReference="189" description="Obstacle 5 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[2]" valueReference="189" description="Obstacle 4 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="obstacle5_half_extents[3]" valueReference="190" description="Obstacle 5 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[3]" valueReference="190" description="Obstacle 4 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="-10"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="obstacle5_position0[1]" valueReference="191" description="Obstacle 5 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[1]" valueReference="191" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="obstacle5_position0[2]" valueReference="192" description="Obstacle 5 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[2]" valueReference="192" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="obstacle5_position0[3]" valueReference="193" description="Obstacle 5 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[3]" valueReference="193" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="obstacle5_orientation0[1]" valueReference="194" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[1]" valueReference="194" description="Obstacle 4 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="obstacle5_orientation0[2]" valueReference="195" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[2]" valueReference="195" description="Obstacle 4 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="obstacle5_orientation0[3]" valueReference="196" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[3]" valueReference="196" description="Obstacle 4 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="obstacle5_velocity0[1]" valueReference="197" description="Obstacle 5 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle5_kind" valueReference="197" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="5"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="obstacle5_velocity0[2]" valueReference="198" description="Obstacle 5 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle5_exempt_capsules" valueReference="198" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="511" start="3"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="obstacle5_velocity0[3]" valueReference="199" description="Obstacle 5 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle5_radius" valueReference="199" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="q[1]" valueReference="200" description="Joint angles, joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_half_length" valueReference="200" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="q[2]" valueReference="201" description="Joint angles, joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_half_extents[1]" valueReference="201" description="Obstacle 5 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="q[3]" valueReference="202" description="Joint angles, joint 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_half_extents[2]" valueReference="202" description="Obstacle 5 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="q[4]" valueReference="203" description="Joint angles, joint 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_half_extents[3]" valueReference="203" description="Obstacle 5 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="q[5]" valueReference="204" description="Joint angles, joint 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_position0[1]" valueReference="204" description="Obstacle 5 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="q[6]" valueReference="205" description="Joint angles, joint 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_position0[2]" valueReference="205" description="Obstacle 5 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="q[7]" valueReference="206" description="Joint angles, joint 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="obstacle5_position0[3]" valueReference="206" description="Obstacle 5 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="qd[1]" valueReference="207" description="Joint angular velocities, joint 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_orientation0[1]" valueReference="207" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="qd[2]" valueReference="208" description="Joint angular velocities, joint 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_orientation0[2]" valueReference="208" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="qd[3]" valueReference="209" description="Joint angular velocities, joint 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_orientation0[3]" valueReference="209" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="qd[4]" valueReference="210" description="Joint angular velocities, joint 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_velocity0[1]" valueReference="210" description="Obstacle 5 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="qd[5]" valueReference="211" description="Joint angular velocities, joint 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_velocity0[2]" valueReference="211" description="Obstacle 5 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="qd[6]" valueReference="212" description="Joint angular velocities, joint 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="obstacle5_velocity0[3]" valueReference="212" description="Obstacle 5 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="qd[7]" valueReference="213" description="Joint angular velocities, joint 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="q[1]" valueReference="213" description="Joint angles, joint 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="q0[1]" valueReference="214" description="Initial joint angles, joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="q[2]" valueReference="214" description="Joint angles, joint 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="q0[2]" valueReference="215" description="Initial joint angles, joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-2.24" max="2.24" start="0"/>
+    <ScalarVariable name="q[3]" valueReference="215" description="Joint angles, joint 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="q0[3]" valueReference="216" description="Initial joint angles, joint 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="q[4]" valueReference="216" description="Joint angles, joint 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="q0[4]" valueReference="217" description="Initial joint angles, joint 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-2.57" max="2.57" start="0"/>
+    <ScalarVariable name="q[5]" valueReference="217" description="Joint angles, joint 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="q0[5]" valueReference="218" description="Initial joint angles, joint 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="q[6]" valueReference="218" description="Joint angles, joint 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="q0[6]" valueReference="219" description="Initial joint angles, joint 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-2.09" max="2.09" start="0"/>
+    <ScalarVariable name="q[7]" valueReference="219" description="Joint angles, joint 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="q0[7]" valueReference="220" description="Initial joint angles, joint 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="qd[1]" valueReference="220" description="Joint angular velocities, joint 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="qd0[1]" valueReference="221" description="Initial joint angular velocities, joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[2]" valueReference="221" description="Joint angular velocities, joint 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="qd0[2]" valueReference="222" description="Initial joint angular velocities, joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[3]" valueReference="222" description="Joint angular velocities, joint 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="qd0[3]" valueReference="223" description="Initial joint angular velocities, joint 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[4]" valueReference="223" description="Joint angular velocities, joint 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="qd0[4]" valueReference="224" description="Initial joint angular velocities, joint 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[5]" valueReference="224" description="Joint angular velocities, joint 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="qd0[5]" valueReference="225" description="Initial joint angular velocities, joint 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[6]" valueReference="225" description="Joint angular velocities, joint 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="qd0[6]" valueReference="226" description="Initial joint angular velocities, joint 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="qd[7]" valueReference="226" description="Joint angular velocities, joint 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="qd0[7]" valueReference="227" description="Initial joint angular velocities, joint 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="q0[1]" valueReference="227" description="Initial joint angles, joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="payload_mass" valueReference="228" description="Point-mass payload at the end effector (model mismatch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="20" start="0"/>
+    <ScalarVariable name="q0[2]" valueReference="228" description="Initial joint angles, joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-2.24" max="2.24" start="0"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="payload_com[1]" valueReference="229" description="Payload centre of mass in the end-effector frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1" max="1" start="0"/>
+    <ScalarVariable name="q0[3]" valueReference="229" description="Initial joint angles, joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="payload_com[2]" valueReference="230" description="Payload centre of mass in the end-effector frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1" max="1" start="0"/>
+    <ScalarVariable name="q0[4]" valueReference="230" description="Initial joint angles, joint 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-2.57" max="2.57" start="0"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="payload_com[3]" valueReference="231" description="Payload centre of mass in the end-effector frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1" max="1" start="0"/>
+    <ScalarVariable name="q0[5]" valueReference="231" description="Initial joint angles, joint 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="viscous_friction[1]" valueReference="232" description="Viscous friction (torque -b*qd), joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="q0[6]" valueReference="232" description="Initial joint angles, joint 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-2.09" max="2.09" start="0"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="viscous_friction[2]" valueReference="233" description="Viscous friction (torque -b*qd), joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="q0[7]" valueReference="233" description="Initial joint angles, joint 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="viscous_friction[3]" valueReference="234" description="Viscous friction (torque -b*qd), joint 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="qd0[1]" valueReference="234" description="Initial joint angular velocities, joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="viscous_friction[4]" valueReference="235" description="Viscous friction (torque -b*qd), joint 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="qd0[2]" valueReference="235" description="Initial joint angular velocities, joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="viscous_friction[5]" valueReference="236" description="Viscous friction (torque -b*qd), joint 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="qd0[3]" valueReference="236" description="Initial joint angular velocities, joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="viscous_friction[6]" valueReference="237" description="Viscous friction (torque -b*qd), joint 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="qd0[4]" valueReference="237" description="Initial joint angular velocities, joint 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="viscous_friction[7]" valueReference="238" description="Viscous friction (torque -b*qd), joint 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    <ScalarVariable name="qd0[5]" valueReference="238" description="Initial joint angular velocities, joint 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="coulomb_friction[1]" valueReference="239" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="qd0[6]" valueReference="239" description="Initial joint angular velocities, joint 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="coulomb_friction[2]" valueReference="240" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="qd0[7]" valueReference="240" description="Initial joint angular velocities, joint 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="coulomb_friction[3]" valueReference="241" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="payload_mass" valueReference="241" description="Point-mass payload at the end effector (model mismatch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="coulomb_friction[4]" valueReference="242" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="payload_com[1]" valueReference="242" description="Payload centre of mass in the end-effector frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="coulomb_friction[5]" valueReference="243" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="payload_com[2]" valueReference="243" description="Payload centre of mass in the end-effector frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="coulomb_friction[6]" valueReference="244" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="payload_com[3]" valueReference="244" description="Payload centre of mass in the end-effector frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="coulomb_friction[7]" valueReference="245" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0" max="50" start="0"/>
+    <ScalarVariable name="viscous_friction[1]" valueReference="245" description="Viscous friction (torque -b*qd), joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="coulomb_velocity" valueReference="246" description="Velocity scale smoothing the Coulomb friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="1e-6" max="10" start="0.01"/>
+    <ScalarVariable name="viscous_friction[2]" valueReference="246" description="Viscous friction (torque -b*qd), joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="max_step" valueReference="247" description="Largest internal step; a communication step h starts with ceil(h/max_step) equal substeps, at most 1e6 (a longer doStep is refused)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <ScalarVariable name="viscous_friction[3]" valueReference="247" description="Viscous friction (torque -b*qd), joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="integrator" valueReference="248" description="0: error-controlled substeps (RK4 with an error estimate; Rosenbrock ROS34PW2, linearly implicit, when friction is stiff); 1: fixed-step RK4, ceil(h/max_step) equal substeps, refuses stiff friction" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="viscous_friction[4]" valueReference="248" description="Viscous friction (torque -b*qd), joint 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="tolerance" valueReference="249" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-12" max="0.01" start="1e-6"/>
+    <ScalarVariable name="viscous_friction[5]" valueReference="249" description="Viscous friction (torque -b*qd), joint 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="control_period" valueReference="250" description="Control tick; a communication step h takes ceil(h/control_period) ticks of h/n" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="viscous_friction[6]" valueReference="250" description="Viscous friction (torque -b*qd), joint 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 252 -->
+    <ScalarVariable name="viscous_friction[7]" valueReference="251" description="Viscous friction (torque -b*qd), joint 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 253 -->
+    <ScalarVariable name="coulomb_friction[1]" valueReference="252" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 254 -->
+    <ScalarVariable name="coulomb_friction[2]" valueReference="253" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="coulomb_friction[3]" valueReference="254" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="coulomb_friction[4]" valueReference="255" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 257 -->
+    <ScalarVariable name="coulomb_friction[5]" valueReference="256" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="coulomb_friction[6]" valueReference="257" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="coulomb_friction[7]" valueReference="258" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity)), joint 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="50" start="0"/>
+    </ScalarVariable>
+    <!-- index 260 -->
+    <ScalarVariable name="coulomb_velocity" valueReference="259" description="Velocity scale smoothing the Coulomb friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-6" max="10" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 261 -->
+    <ScalarVariable name="max_step" valueReference="260" description="Largest internal step; a communication step h starts with ceil(h/max_step) equal substeps, at most 1e6 (a longer doStep is refused)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 262 -->
+    <ScalarVariable name="integrator" valueReference="261" description="0: error-controlled substeps (RK4 with an error estimate; Rosenbrock ROS34PW2, linearly implicit, when friction is stiff); 1: fixed-step RK4, ceil(h/max_step) equal substeps, refuses stiff friction" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 263 -->
+    <ScalarVariable name="tolerance" valueReference="262" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-12" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 264 -->
+    <ScalarVariable name="payload_inertia[1]" valueReference="263" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 265 -->
+    <ScalarVariable name="payload_inertia[2]" valueReference="264" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 266 -->
+    <ScalarVariable name="payload_inertia[3]" valueReference="265" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 267 -->
+    <ScalarVariable name="payload_inertia[4]" valueReference="266" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 268 -->
+    <ScalarVariable name="payload_inertia[5]" valueReference="267" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 269 -->
+    <ScalarVariable name="payload_inertia[6]" valueReference="268" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 270 -->
+    <ScalarVariable name="control_period" valueReference="269" description="Control tick; a communication step h takes ceil(h/control_period) ticks of h/n" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1095,20 +1180,20 @@
       <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
       <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
       <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
       <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32"/>
@@ -1155,20 +1240,20 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
       <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

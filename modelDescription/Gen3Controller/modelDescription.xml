@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Gen3Controller" guid="{53baa4ac-a9b7-5703-b381-016c0f660fc5}" description="E-APF whole-arm planner (plan-then-track with a minimum-jerk time-optimal trajectory, or reactive) and computed-torque controller for the Kinova Gen3" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Gen3Controller" guid="{ec357e2c-1ba1-57c1-8ce6-5cc954269332}" description="E-APF whole-arm planner (plan-then-track with a minimum-jerk time-optimal trajectory, or reactive) and computed-torque controller for the Kinova Gen3" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Gen3Controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -20,6 +20,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -28,6 +31,15 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -607,323 +619,375 @@
       <Real unit="rad" min="0" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="obstacle1_kind" valueReference="142" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="2"/>
+    <ScalarVariable name="model_payload_mass" valueReference="142" description="Payload mass the controller&apos;s model assumes (computed torque compensates it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="obstacle1_exempt_capsules" valueReference="143" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="511" start="0"/>
+    <ScalarVariable name="model_payload_com[1]" valueReference="143" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="obstacle1_radius" valueReference="144" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    <ScalarVariable name="model_payload_com[2]" valueReference="144" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="obstacle1_half_length" valueReference="145" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    <ScalarVariable name="model_payload_com[3]" valueReference="145" description="Centre of mass of the controller model&apos;s payload in the end-effector frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="obstacle1_half_extents[1]" valueReference="146" description="Obstacle 1 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[1]" valueReference="146" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="obstacle1_half_extents[2]" valueReference="147" description="Obstacle 1 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[2]" valueReference="147" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="obstacle1_half_extents[3]" valueReference="148" description="Obstacle 1 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="model_payload_inertia[3]" valueReference="148" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="obstacle1_position0[1]" valueReference="149" description="Obstacle 1 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="model_payload_inertia[4]" valueReference="149" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="obstacle1_position0[2]" valueReference="150" description="Obstacle 1 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.7"/>
+    <ScalarVariable name="model_payload_inertia[5]" valueReference="150" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="obstacle1_position0[3]" valueReference="151" description="Obstacle 1 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.9"/>
+    <ScalarVariable name="model_payload_inertia[6]" valueReference="151" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="obstacle1_orientation0[1]" valueReference="152" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="integral_action" valueReference="152" description="Computed torque with integral action and anti-windup (off: the paper&apos;s PD law)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="obstacle1_orientation0[2]" valueReference="153" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="ki" valueReference="153" description="Integral gain (stable with an exact model when ki &lt; kd kp; start kp kd / 20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s3" min="0" max="100000" start="27.439999999999998"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="obstacle1_orientation0[3]" valueReference="154" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="integral_limit" valueReference="154" description="Anti-windup bound on the integral of the joint error per joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s" min="1e-9" max="1000" start="2"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="obstacle1_velocity0[1]" valueReference="155" description="Obstacle 1 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle1_kind" valueReference="155" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="2"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="obstacle1_velocity0[2]" valueReference="156" description="Obstacle 1 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 158 -->
-    <ScalarVariable name="obstacle1_velocity0[3]" valueReference="157" description="Obstacle 1 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 159 -->
-    <ScalarVariable name="obstacle2_kind" valueReference="158" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="1"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="obstacle2_exempt_capsules" valueReference="159" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_exempt_capsules" valueReference="156" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="obstacle1_radius" valueReference="157" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="obstacle1_half_length" valueReference="158" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.075"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="obstacle1_half_extents[1]" valueReference="159" description="Obstacle 1 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="obstacle2_radius" valueReference="160" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.1"/>
+    <ScalarVariable name="obstacle1_half_extents[2]" valueReference="160" description="Obstacle 1 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="obstacle2_half_length" valueReference="161" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_half_extents[3]" valueReference="161" description="Obstacle 1 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="obstacle2_half_extents[1]" valueReference="162" description="Obstacle 2 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 164 -->
-    <ScalarVariable name="obstacle2_half_extents[2]" valueReference="163" description="Obstacle 2 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 165 -->
-    <ScalarVariable name="obstacle2_half_extents[3]" valueReference="164" description="Obstacle 2 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 166 -->
-    <ScalarVariable name="obstacle2_position0[1]" valueReference="165" description="Obstacle 2 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle1_position0[1]" valueReference="162" description="Obstacle 1 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="obstacle1_position0[2]" valueReference="163" description="Obstacle 1 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.7"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="obstacle1_position0[3]" valueReference="164" description="Obstacle 1 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.9"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="obstacle1_orientation0[1]" valueReference="165" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="obstacle2_position0[2]" valueReference="166" description="Obstacle 2 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.3"/>
+    <ScalarVariable name="obstacle1_orientation0[2]" valueReference="166" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="obstacle2_position0[3]" valueReference="167" description="Obstacle 2 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="1"/>
+    <ScalarVariable name="obstacle1_orientation0[3]" valueReference="167" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="obstacle2_orientation0[1]" valueReference="168" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[1]" valueReference="168" description="Obstacle 1 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="obstacle2_orientation0[2]" valueReference="169" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[2]" valueReference="169" description="Obstacle 1 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="obstacle2_orientation0[3]" valueReference="170" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle1_velocity0[3]" valueReference="170" description="Obstacle 1 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="obstacle2_velocity0[1]" valueReference="171" description="Obstacle 2 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 173 -->
-    <ScalarVariable name="obstacle2_velocity0[2]" valueReference="172" description="Obstacle 2 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 174 -->
-    <ScalarVariable name="obstacle2_velocity0[3]" valueReference="173" description="Obstacle 2 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 175 -->
-    <ScalarVariable name="obstacle3_kind" valueReference="174" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle2_kind" valueReference="171" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
-    <!-- index 176 -->
-    <ScalarVariable name="obstacle3_exempt_capsules" valueReference="175" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 173 -->
+    <ScalarVariable name="obstacle2_exempt_capsules" valueReference="172" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
-    <!-- index 177 -->
-    <ScalarVariable name="obstacle3_radius" valueReference="176" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 174 -->
+    <ScalarVariable name="obstacle2_radius" valueReference="173" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.1"/>
     </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="obstacle2_half_length" valueReference="174" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="obstacle2_half_extents[1]" valueReference="175" description="Obstacle 2 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="obstacle2_half_extents[2]" valueReference="176" description="Obstacle 2 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="obstacle3_half_length" valueReference="177" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle2_half_extents[3]" valueReference="177" description="Obstacle 2 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="obstacle3_half_extents[1]" valueReference="178" description="Obstacle 3 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[1]" valueReference="178" description="Obstacle 2 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="obstacle3_half_extents[2]" valueReference="179" description="Obstacle 3 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[2]" valueReference="179" description="Obstacle 2 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.3"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="obstacle3_half_extents[3]" valueReference="180" description="Obstacle 3 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle2_position0[3]" valueReference="180" description="Obstacle 2 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="1"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="obstacle3_position0[1]" valueReference="181" description="Obstacle 3 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="-0.3"/>
+    <ScalarVariable name="obstacle2_orientation0[1]" valueReference="181" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="obstacle3_position0[2]" valueReference="182" description="Obstacle 3 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0.1"/>
+    <ScalarVariable name="obstacle2_orientation0[2]" valueReference="182" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="obstacle3_position0[3]" valueReference="183" description="Obstacle 3 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="1.1"/>
+    <ScalarVariable name="obstacle2_orientation0[3]" valueReference="183" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="obstacle3_orientation0[1]" valueReference="184" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[1]" valueReference="184" description="Obstacle 2 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="obstacle3_orientation0[2]" valueReference="185" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[2]" valueReference="185" description="Obstacle 2 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="obstacle3_orientation0[3]" valueReference="186" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle2_velocity0[3]" valueReference="186" description="Obstacle 2 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="obstacle3_velocity0[1]" valueReference="187" description="Obstacle 3 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle3_kind" valueReference="187" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="obstacle3_velocity0[2]" valueReference="188" description="Obstacle 3 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 190 -->
-    <ScalarVariable name="obstacle3_velocity0[3]" valueReference="189" description="Obstacle 3 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
-    </ScalarVariable>
-    <!-- index 191 -->
-    <ScalarVariable name="obstacle4_kind" valueReference="190" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="0"/>
-    </ScalarVariable>
-    <!-- index 192 -->
-    <ScalarVariable name="obstacle4_exempt_capsules" valueReference="191" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_exempt_capsules" valueReference="188" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="obstacle3_radius" valueReference="189" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="obstacle3_half_length" valueReference="190" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="obstacle3_half_extents[1]" valueReference="191" description="Obstacle 3 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="obstacle4_radius" valueReference="192" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_half_extents[2]" valueReference="192" description="Obstacle 3 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="obstacle4_half_length" valueReference="193" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle3_half_extents[3]" valueReference="193" description="Obstacle 3 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="obstacle4_half_extents[1]" valueReference="194" description="Obstacle 4 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[1]" valueReference="194" description="Obstacle 3 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="-0.3"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="obstacle4_half_extents[2]" valueReference="195" description="Obstacle 4 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[2]" valueReference="195" description="Obstacle 3 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.1"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="obstacle4_half_extents[3]" valueReference="196" description="Obstacle 4 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle3_position0[3]" valueReference="196" description="Obstacle 3 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="1.1"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="obstacle4_position0[1]" valueReference="197" description="Obstacle 4 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle3_orientation0[1]" valueReference="197" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="obstacle4_position0[2]" valueReference="198" description="Obstacle 4 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle3_orientation0[2]" valueReference="198" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="obstacle4_position0[3]" valueReference="199" description="Obstacle 4 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="-10"/>
+    <ScalarVariable name="obstacle3_orientation0[3]" valueReference="199" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="obstacle4_orientation0[1]" valueReference="200" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[1]" valueReference="200" description="Obstacle 3 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="obstacle4_orientation0[2]" valueReference="201" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[2]" valueReference="201" description="Obstacle 3 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="obstacle4_orientation0[3]" valueReference="202" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle3_velocity0[3]" valueReference="202" description="Obstacle 3 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="obstacle4_velocity0[1]" valueReference="203" description="Obstacle 4 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_kind" valueReference="203" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="obstacle4_velocity0[2]" valueReference="204" description="Obstacle 4 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_exempt_capsules" valueReference="204" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="511" start="0"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="obstacle4_velocity0[3]" valueReference="205" description="Obstacle 4 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle4_radius" valueReference="205" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="obstacle5_kind" valueReference="206" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="5" start="5"/>
+    <ScalarVariable name="obstacle4_half_length" valueReference="206" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="obstacle5_exempt_capsules" valueReference="207" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="511" start="3"/>
+    <ScalarVariable name="obstacle4_half_extents[1]" valueReference="207" description="Obstacle 4 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="obstacle5_radius" valueReference="208" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle4_half_extents[2]" valueReference="208" description="Obstacle 4 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="obstacle5_half_length" valueReference="209" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle4_half_extents[3]" valueReference="209" description="Obstacle 4 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="obstacle5_half_extents[1]" valueReference="210" description="Obstacle 5 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[1]" valueReference="210" description="Obstacle 4 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="obstacle5_half_extents[2]" valueReference="211" description="Obstacle 5 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[2]" valueReference="211" description="Obstacle 4 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="obstacle5_half_extents[3]" valueReference="212" description="Obstacle 5 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    <ScalarVariable name="obstacle4_position0[3]" valueReference="212" description="Obstacle 4 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="-10"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="obstacle5_position0[1]" valueReference="213" description="Obstacle 5 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[1]" valueReference="213" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="obstacle5_position0[2]" valueReference="214" description="Obstacle 5 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[2]" valueReference="214" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="obstacle5_position0[3]" valueReference="215" description="Obstacle 5 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100" max="100" start="0"/>
+    <ScalarVariable name="obstacle4_orientation0[3]" valueReference="215" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="obstacle5_orientation0[1]" valueReference="216" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[1]" valueReference="216" description="Obstacle 4 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="obstacle5_orientation0[2]" valueReference="217" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[2]" valueReference="217" description="Obstacle 4 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="obstacle5_orientation0[3]" valueReference="218" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <ScalarVariable name="obstacle4_velocity0[3]" valueReference="218" description="Obstacle 4 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="obstacle5_velocity0[1]" valueReference="219" description="Obstacle 5 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle5_kind" valueReference="219" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="5"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="obstacle5_velocity0[2]" valueReference="220" description="Obstacle 5 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-10" max="10" start="0"/>
+    <ScalarVariable name="obstacle5_exempt_capsules" valueReference="220" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="511" start="3"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="obstacle5_velocity0[3]" valueReference="221" description="Obstacle 5 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle5_radius" valueReference="221" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="obstacle5_half_length" valueReference="222" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="obstacle5_half_extents[1]" valueReference="223" description="Obstacle 5 box half edge lengths along its own axes, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="obstacle5_half_extents[2]" valueReference="224" description="Obstacle 5 box half edge lengths along its own axes, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="obstacle5_half_extents[3]" valueReference="225" description="Obstacle 5 box half edge lengths along its own axes, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="obstacle5_position0[1]" valueReference="226" description="Obstacle 5 centre at t = 0, base frame, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="obstacle5_position0[2]" valueReference="227" description="Obstacle 5 centre at t = 0, base frame, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="obstacle5_position0[3]" valueReference="228" description="Obstacle 5 centre at t = 0, base frame, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="obstacle5_orientation0[1]" valueReference="229" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="obstacle5_orientation0[2]" valueReference="230" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="obstacle5_orientation0[3]" valueReference="231" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="obstacle5_velocity0[1]" valueReference="232" description="Obstacle 5 constant velocity, base frame, when not from inputs, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="obstacle5_velocity0[2]" valueReference="233" description="Obstacle 5 constant velocity, base frame, when not from inputs, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="obstacle5_velocity0[3]" valueReference="234" description="Obstacle 5 constant velocity, base frame, when not from inputs, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-10" max="10" start="0"/>
     </ScalarVariable>
   </ModelVariables>

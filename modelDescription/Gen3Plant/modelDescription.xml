@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Gen3Plant" guid="{e9f1fda9-ea1f-5aa8-ba19-6cd6bcde9552}" description="Kinova Gen3 7-DOF arm: rigid-body forward dynamics (modified DH), error-controlled substeps, linearly implicit with stiff friction (co-simulation) or continuous states q, qd (model exchange), optional payload and friction mismatch" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Gen3Plant" guid="{143f1aa1-dd09-5473-a9ee-492bd42b1db9}" description="Kinova Gen3 7-DOF arm: rigid-body forward dynamics (modified DH), error-controlled substeps, linearly implicit with stiff friction (co-simulation) or continuous states q, qd (model exchange), optional payload and friction mismatch" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Gen3Plant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Gen3Plant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"/>
   <UnitDefinitions>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -350,6 +353,30 @@
     <!-- index 78 -->
     <ScalarVariable name="tolerance" valueReference="77" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="payload_inertia[1]" valueReference="78" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="payload_inertia[2]" valueReference="79" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="payload_inertia[3]" valueReference="80" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="payload_inertia[4]" valueReference="81" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="payload_inertia[5]" valueReference="82" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="payload_inertia[6]" valueReference="83" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-10" max="10" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

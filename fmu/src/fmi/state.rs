@@ -32,7 +32,8 @@ pub const MAGIC: &[u8; 8] = b"EAPFFMUS";
 /// any change. 2: the reactive controller stores its planner's snapshot
 /// (constant size) instead of a log of every step (1). 3: the interface
 /// byte, `time` as a variable, the declared value order of the spec tables.
-pub const FORMAT_VERSION: u32 = 3;
+/// 4: the controller's integral action state.
+pub const FORMAT_VERSION: u32 = 4;
 const CHECKSUM_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 /// FNV-1a, 64 bit, with a chosen offset basis (the state checksum).

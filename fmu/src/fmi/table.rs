@@ -23,6 +23,9 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("s", [0, 0, 1, 0]),
     ("1/s", [0, 0, -1, 0]),
     ("1/s2", [0, 0, -2, 0]),
+    ("1/s3", [0, 0, -3, 0]),
+    ("rad.s", [0, 0, 1, 1]),
+    ("kg.m2", [1, 2, 0, 0]),
 ];
 
 /// Collects a model's variables in declaration order, assigning value

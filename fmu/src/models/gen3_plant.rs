@@ -148,8 +148,29 @@ declare_variables! {
             Spec::parameter("tolerance").start(1e-6).range(1e-12, 1e-2)
                 .describe("Local error tolerance per substep (integrator 0), relative and absolute"),
         ),
+        /// `payload_inertia`, kg·m²: `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` about
+        /// the payload's centre of mass, end-effector axes (all 0: a point
+        /// mass; else positive definite, checked by `Payload::validate`).
+        payload_inertia: Reals<6> = t.reals(
+            Spec::parameter("payload_inertia").start(0.0).ranges(&INERTIA_RANGES).unit("kg.m2")
+                .describe("Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz"),
+        ),
     }
 }
+
+/// Declared ranges of a payload inertia `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`,
+/// kg·m² (a bound for studies, not a Kinova rating): moments 0–10, products
+/// ±10. The elements are coupled (positive definite, triangle inequality on
+/// the principal moments): `Payload::validate` refuses what no rigid body
+/// has, with the reason.
+pub const INERTIA_RANGES: [(f64, f64); 6] = [
+    (0.0, 10.0),
+    (0.0, 10.0),
+    (0.0, 10.0),
+    (-10.0, 10.0),
+    (-10.0, 10.0),
+    (-10.0, 10.0),
+];
 
 /// `eapf_core::plant::Integrator` of the `integrator` parameter.
 fn integrator(code: i32) -> Result<Integrator, ModelError> {
@@ -169,7 +190,9 @@ impl PlantParams {
             max_step: values.get(self.max_step)?,
             payload_mass: values.get(self.payload_mass)?,
             payload_com: Vector3::from(values.get(self.payload_com)?),
-            payload_inertia: nalgebra::Matrix3::zeros(),
+            payload_inertia: crate::models::controller::inertia_matrix(
+                values.get(self.payload_inertia)?,
+            ),
             viscous_friction: SVector::from(values.get(self.viscous_friction)?),
             coulomb_friction: SVector::from(values.get(self.coulomb_friction)?),
             coulomb_velocity: values.get(self.coulomb_velocity)?,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Gen3ClosedLoop" instantiationToken="{56883fe8-379b-58cc-b2ff-332ad8027bfd}" description="Kinova Gen3 under E-APF planning and computed-torque control in one block: controller (Gen3Controller) and plant (Gen3Plant) at a fixed control period" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Gen3ClosedLoop" instantiationToken="{7d04b16a-1b3d-5231-9e28-453ac28b2e94}" description="Kinova Gen3 under E-APF planning and computed-torque control in one block: controller (Gen3Controller) and plant (Gen3Plant) at a fixed control period" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Gen3ClosedLoop" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -34,6 +34,15 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -140,117 +149,136 @@
     <Boolean name="obstacles_from_inputs" valueReference="117" description="Obstacle positions and velocities from the obstacle inputs; otherwise position0 + velocity0 t" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="planner_dt" valueReference="118" description="Reactive mode: planner step; a communication step h takes ceil(h/planner_dt) planner steps" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="0.1" start="0.001"/>
     <Float64 name="resync_threshold" valueReference="119" description="Reactive mode: the planner restarts from the measured state when they differ by more than this" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" max="10" start="0.05"/>
-    <Int32 name="obstacle1_kind" valueReference="120" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="2"/>
-    <Int32 name="obstacle1_exempt_capsules" valueReference="121" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle1_radius" valueReference="122" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
-    <Float64 name="obstacle1_half_length" valueReference="123" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
-    <Float64 name="obstacle1_half_extents" valueReference="124" description="Obstacle 1 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="model_payload_mass" valueReference="120" description="Payload mass the controller&apos;s model assumes (computed torque compensates it)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="20" start="0"/>
+    <Float64 name="model_payload_com" valueReference="121" description="Centre of mass of the controller model&apos;s payload in the end-effector frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1" max="1" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_position0" valueReference="127" description="Obstacle 1 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.7 0.9">
+    <Float64 name="model_payload_inertia[1]" valueReference="124" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[2]" valueReference="125" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[3]" valueReference="126" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[4]" valueReference="127" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[5]" valueReference="128" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[6]" valueReference="129" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Boolean name="integral_action" valueReference="130" description="Computed torque with integral action and anti-windup (off: the paper&apos;s PD law)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="ki" valueReference="131" description="Integral gain (stable with an exact model when ki &lt; kd kp; start kp kd / 20)" causality="parameter" variability="fixed" initial="exact" unit="1/s3" min="0" max="100000" start="27.439999999999998"/>
+    <Float64 name="integral_limit" valueReference="132" description="Anti-windup bound on the integral of the joint error per joint" causality="parameter" variability="fixed" initial="exact" unit="rad.s" min="1e-9" max="1000" start="2"/>
+    <Int32 name="obstacle1_kind" valueReference="133" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="2"/>
+    <Int32 name="obstacle1_exempt_capsules" valueReference="134" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle1_radius" valueReference="135" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_length" valueReference="136" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_extents" valueReference="137" description="Obstacle 1 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_orientation0" valueReference="130" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle1_position0" valueReference="140" description="Obstacle 1 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.7 0.9">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_velocity0" valueReference="133" description="Obstacle 1 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle1_orientation0" valueReference="143" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle2_kind" valueReference="136" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
-    <Int32 name="obstacle2_exempt_capsules" valueReference="137" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle2_radius" valueReference="138" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
-    <Float64 name="obstacle2_half_length" valueReference="139" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle2_half_extents" valueReference="140" description="Obstacle 2 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle1_velocity0" valueReference="146" description="Obstacle 1 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_position0" valueReference="143" description="Obstacle 2 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.3 1">
+    <Int32 name="obstacle2_kind" valueReference="149" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle2_exempt_capsules" valueReference="150" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle2_radius" valueReference="151" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle2_half_length" valueReference="152" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle2_half_extents" valueReference="153" description="Obstacle 2 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_orientation0" valueReference="146" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle2_position0" valueReference="156" description="Obstacle 2 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.3 1">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_velocity0" valueReference="149" description="Obstacle 2 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle2_orientation0" valueReference="159" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle3_kind" valueReference="152" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
-    <Int32 name="obstacle3_exempt_capsules" valueReference="153" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle3_radius" valueReference="154" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
-    <Float64 name="obstacle3_half_length" valueReference="155" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle3_half_extents" valueReference="156" description="Obstacle 3 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle2_velocity0" valueReference="162" description="Obstacle 2 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_position0" valueReference="159" description="Obstacle 3 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
+    <Int32 name="obstacle3_kind" valueReference="165" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle3_exempt_capsules" valueReference="166" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle3_radius" valueReference="167" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle3_half_length" valueReference="168" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle3_half_extents" valueReference="169" description="Obstacle 3 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_orientation0" valueReference="162" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle3_position0" valueReference="172" description="Obstacle 3 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_velocity0" valueReference="165" description="Obstacle 3 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle3_orientation0" valueReference="175" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle4_kind" valueReference="168" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
-    <Int32 name="obstacle4_exempt_capsules" valueReference="169" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle4_radius" valueReference="170" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle4_half_length" valueReference="171" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle4_half_extents" valueReference="172" description="Obstacle 4 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle3_velocity0" valueReference="178" description="Obstacle 3 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_position0" valueReference="175" description="Obstacle 4 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 -10">
+    <Int32 name="obstacle4_kind" valueReference="181" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
+    <Int32 name="obstacle4_exempt_capsules" valueReference="182" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle4_radius" valueReference="183" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_length" valueReference="184" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_extents" valueReference="185" description="Obstacle 4 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_orientation0" valueReference="178" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle4_position0" valueReference="188" description="Obstacle 4 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 -10">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_velocity0" valueReference="181" description="Obstacle 4 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle4_orientation0" valueReference="191" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle5_kind" valueReference="184" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="5"/>
-    <Int32 name="obstacle5_exempt_capsules" valueReference="185" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="3"/>
-    <Float64 name="obstacle5_radius" valueReference="186" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle5_half_length" valueReference="187" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle5_half_extents" valueReference="188" description="Obstacle 5 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle4_velocity0" valueReference="194" description="Obstacle 4 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_position0" valueReference="191" description="Obstacle 5 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 0">
+    <Int32 name="obstacle5_kind" valueReference="197" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="5"/>
+    <Int32 name="obstacle5_exempt_capsules" valueReference="198" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="3"/>
+    <Float64 name="obstacle5_radius" valueReference="199" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_length" valueReference="200" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_extents" valueReference="201" description="Obstacle 5 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_orientation0" valueReference="194" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle5_position0" valueReference="204" description="Obstacle 5 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_velocity0" valueReference="197" description="Obstacle 5 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle5_orientation0" valueReference="207" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="q" valueReference="200" description="Joint angles" causality="output" variability="continuous" initial="calculated" unit="rad">
+    <Float64 name="obstacle5_velocity0" valueReference="210" description="Obstacle 5 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="q" valueReference="213" description="Joint angles" causality="output" variability="continuous" initial="calculated" unit="rad">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="qd" valueReference="207" description="Joint angular velocities" causality="output" variability="continuous" initial="calculated" unit="rad/s">
+    <Float64 name="qd" valueReference="220" description="Joint angular velocities" causality="output" variability="continuous" initial="calculated" unit="rad/s">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="q0[1]" valueReference="214" description="Initial joint angles, joint 1" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
-    <Float64 name="q0[2]" valueReference="215" description="Initial joint angles, joint 2" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.24" max="2.24" start="0"/>
-    <Float64 name="q0[3]" valueReference="216" description="Initial joint angles, joint 3" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
-    <Float64 name="q0[4]" valueReference="217" description="Initial joint angles, joint 4" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.57" max="2.57" start="0"/>
-    <Float64 name="q0[5]" valueReference="218" description="Initial joint angles, joint 5" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
-    <Float64 name="q0[6]" valueReference="219" description="Initial joint angles, joint 6" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.09" max="2.09" start="0"/>
-    <Float64 name="q0[7]" valueReference="220" description="Initial joint angles, joint 7" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
-    <Float64 name="qd0" valueReference="221" description="Initial joint angular velocities" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-10" max="10" start="0 0 0 0 0 0 0">
+    <Float64 name="q0[1]" valueReference="227" description="Initial joint angles, joint 1" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="q0[2]" valueReference="228" description="Initial joint angles, joint 2" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.24" max="2.24" start="0"/>
+    <Float64 name="q0[3]" valueReference="229" description="Initial joint angles, joint 3" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="q0[4]" valueReference="230" description="Initial joint angles, joint 4" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.57" max="2.57" start="0"/>
+    <Float64 name="q0[5]" valueReference="231" description="Initial joint angles, joint 5" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="q0[6]" valueReference="232" description="Initial joint angles, joint 6" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-2.09" max="2.09" start="0"/>
+    <Float64 name="q0[7]" valueReference="233" description="Initial joint angles, joint 7" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="qd0" valueReference="234" description="Initial joint angular velocities" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-10" max="10" start="0 0 0 0 0 0 0">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="payload_mass" valueReference="228" description="Point-mass payload at the end effector (model mismatch)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="20" start="0"/>
-    <Float64 name="payload_com" valueReference="229" description="Payload centre of mass in the end-effector frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1" max="1" start="0 0 0">
+    <Float64 name="payload_mass" valueReference="241" description="Point-mass payload at the end effector (model mismatch)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="20" start="0"/>
+    <Float64 name="payload_com" valueReference="242" description="Payload centre of mass in the end-effector frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1" max="1" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="viscous_friction" valueReference="232" description="Viscous friction (torque -b*qd)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" max="100" start="0 0 0 0 0 0 0">
+    <Float64 name="viscous_friction" valueReference="245" description="Viscous friction (torque -b*qd)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" max="100" start="0 0 0 0 0 0 0">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="coulomb_friction" valueReference="239" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity))" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0" max="50" start="0 0 0 0 0 0 0">
+    <Float64 name="coulomb_friction" valueReference="252" description="Coulomb friction (torque -fc*tanh(qd/coulomb_velocity))" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0" max="50" start="0 0 0 0 0 0 0">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="coulomb_velocity" valueReference="246" description="Velocity scale smoothing the Coulomb friction" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="1e-6" max="10" start="0.01"/>
-    <Float64 name="max_step" valueReference="247" description="Largest internal step; a communication step h starts with ceil(h/max_step) equal substeps, at most 1e6 (a longer doStep is refused)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
-    <Int32 name="integrator" valueReference="248" description="0: error-controlled substeps (RK4 with an error estimate; Rosenbrock ROS34PW2, linearly implicit, when friction is stiff); 1: fixed-step RK4, ceil(h/max_step) equal substeps, refuses stiff friction" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
-    <Float64 name="tolerance" valueReference="249" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" start="1e-6"/>
-    <Float64 name="control_period" valueReference="250" description="Control tick; a communication step h takes ceil(h/control_period) ticks of h/n" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="0.1" start="0.001"/>
+    <Float64 name="coulomb_velocity" valueReference="259" description="Velocity scale smoothing the Coulomb friction" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="1e-6" max="10" start="0.01"/>
+    <Float64 name="max_step" valueReference="260" description="Largest internal step; a communication step h starts with ceil(h/max_step) equal substeps, at most 1e6 (a longer doStep is refused)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
+    <Int32 name="integrator" valueReference="261" description="0: error-controlled substeps (RK4 with an error estimate; Rosenbrock ROS34PW2, linearly implicit, when friction is stiff); 1: fixed-step RK4, ceil(h/max_step) equal substeps, refuses stiff friction" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="tolerance" valueReference="262" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" start="1e-6"/>
+    <Float64 name="payload_inertia[1]" valueReference="263" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[2]" valueReference="264" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[3]" valueReference="265" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[4]" valueReference="266" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="payload_inertia[5]" valueReference="267" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="payload_inertia[6]" valueReference="268" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="control_period" valueReference="269" description="Control tick; a communication step h takes ceil(h/control_period) ticks of h/n" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="0.1" start="0.001"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="31" dependencies="1 4 7 10 13 16 19 22 25 28"/>
@@ -269,8 +297,8 @@
     <Output valueReference="72" dependencies="1 4 7 10 13 16 19 22 25 28"/>
     <Output valueReference="73" dependencies="1 4 7 10 13 16 19 22 25 28"/>
     <Output valueReference="74" dependencies="1 4 7 10 13 16 19 22 25 28"/>
-    <Output valueReference="200" dependencies=""/>
-    <Output valueReference="207" dependencies=""/>
+    <Output valueReference="213" dependencies=""/>
+    <Output valueReference="220" dependencies=""/>
     <InitialUnknown valueReference="31"/>
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="45"/>
@@ -287,7 +315,7 @@
     <InitialUnknown valueReference="72"/>
     <InitialUnknown valueReference="73"/>
     <InitialUnknown valueReference="74"/>
-    <InitialUnknown valueReference="200"/>
-    <InitialUnknown valueReference="207"/>
+    <InitialUnknown valueReference="213"/>
+    <InitialUnknown valueReference="220"/>
   </ModelStructure>
 </fmiModelDescription>

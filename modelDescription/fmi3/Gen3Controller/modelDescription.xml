@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Gen3Controller" instantiationToken="{46413e46-94d9-580e-a053-fe6851cb5d26}" description="E-APF whole-arm planner (plan-then-track with a minimum-jerk time-optimal trajectory, or reactive) and computed-torque controller for the Kinova Gen3" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Gen3Controller" instantiationToken="{dc99df61-5814-55b6-9492-125aef8410fa}" description="E-APF whole-arm planner (plan-then-track with a minimum-jerk time-optimal trajectory, or reactive) and computed-torque controller for the Kinova Gen3" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Gen3Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -20,6 +20,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -28,6 +31,15 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s3">
+      <BaseUnit s="-3"/>
+    </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -148,84 +160,97 @@
     <Boolean name="obstacles_from_inputs" valueReference="139" description="Obstacle positions and velocities from the obstacle inputs; otherwise position0 + velocity0 t" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="planner_dt" valueReference="140" description="Reactive mode: planner step; a communication step h takes ceil(h/planner_dt) planner steps" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-5" max="0.1" start="0.001"/>
     <Float64 name="resync_threshold" valueReference="141" description="Reactive mode: the planner restarts from the measured state when they differ by more than this" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" max="10" start="0.05"/>
-    <Int32 name="obstacle1_kind" valueReference="142" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="2"/>
-    <Int32 name="obstacle1_exempt_capsules" valueReference="143" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle1_radius" valueReference="144" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
-    <Float64 name="obstacle1_half_length" valueReference="145" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
-    <Float64 name="obstacle1_half_extents" valueReference="146" description="Obstacle 1 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="model_payload_mass" valueReference="142" description="Payload mass the controller&apos;s model assumes (computed torque compensates it)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="20" start="0"/>
+    <Float64 name="model_payload_com" valueReference="143" description="Centre of mass of the controller model&apos;s payload in the end-effector frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1" max="1" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_position0" valueReference="149" description="Obstacle 1 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.7 0.9">
+    <Float64 name="model_payload_inertia[1]" valueReference="146" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[2]" valueReference="147" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[3]" valueReference="148" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[4]" valueReference="149" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[5]" valueReference="150" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="model_payload_inertia[6]" valueReference="151" description="Inertia of the controller model&apos;s payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Boolean name="integral_action" valueReference="152" description="Computed torque with integral action and anti-windup (off: the paper&apos;s PD law)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="ki" valueReference="153" description="Integral gain (stable with an exact model when ki &lt; kd kp; start kp kd / 20)" causality="parameter" variability="fixed" initial="exact" unit="1/s3" min="0" max="100000" start="27.439999999999998"/>
+    <Float64 name="integral_limit" valueReference="154" description="Anti-windup bound on the integral of the joint error per joint" causality="parameter" variability="fixed" initial="exact" unit="rad.s" min="1e-9" max="1000" start="2"/>
+    <Int32 name="obstacle1_kind" valueReference="155" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="2"/>
+    <Int32 name="obstacle1_exempt_capsules" valueReference="156" description="Obstacle 1: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle1_radius" valueReference="157" description="Obstacle 1 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_length" valueReference="158" description="Obstacle 1 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.075"/>
+    <Float64 name="obstacle1_half_extents" valueReference="159" description="Obstacle 1 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_orientation0" valueReference="152" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle1_position0" valueReference="162" description="Obstacle 1 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.7 0.9">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle1_velocity0" valueReference="155" description="Obstacle 1 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle1_orientation0" valueReference="165" description="Obstacle 1 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle2_kind" valueReference="158" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
-    <Int32 name="obstacle2_exempt_capsules" valueReference="159" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle2_radius" valueReference="160" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
-    <Float64 name="obstacle2_half_length" valueReference="161" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle2_half_extents" valueReference="162" description="Obstacle 2 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle1_velocity0" valueReference="168" description="Obstacle 1 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_position0" valueReference="165" description="Obstacle 2 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.3 1">
+    <Int32 name="obstacle2_kind" valueReference="171" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle2_exempt_capsules" valueReference="172" description="Obstacle 2: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle2_radius" valueReference="173" description="Obstacle 2 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle2_half_length" valueReference="174" description="Obstacle 2 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle2_half_extents" valueReference="175" description="Obstacle 2 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_orientation0" valueReference="168" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle2_position0" valueReference="178" description="Obstacle 2 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0.3 1">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle2_velocity0" valueReference="171" description="Obstacle 2 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle2_orientation0" valueReference="181" description="Obstacle 2 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle3_kind" valueReference="174" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
-    <Int32 name="obstacle3_exempt_capsules" valueReference="175" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle3_radius" valueReference="176" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
-    <Float64 name="obstacle3_half_length" valueReference="177" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle3_half_extents" valueReference="178" description="Obstacle 3 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle2_velocity0" valueReference="184" description="Obstacle 2 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_position0" valueReference="181" description="Obstacle 3 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
+    <Int32 name="obstacle3_kind" valueReference="187" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="1"/>
+    <Int32 name="obstacle3_exempt_capsules" valueReference="188" description="Obstacle 3: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle3_radius" valueReference="189" description="Obstacle 3 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.1"/>
+    <Float64 name="obstacle3_half_length" valueReference="190" description="Obstacle 3 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle3_half_extents" valueReference="191" description="Obstacle 3 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_orientation0" valueReference="184" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle3_position0" valueReference="194" description="Obstacle 3 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="-0.3 0.1 1.1">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle3_velocity0" valueReference="187" description="Obstacle 3 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle3_orientation0" valueReference="197" description="Obstacle 3 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle4_kind" valueReference="190" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
-    <Int32 name="obstacle4_exempt_capsules" valueReference="191" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
-    <Float64 name="obstacle4_radius" valueReference="192" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle4_half_length" valueReference="193" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle4_half_extents" valueReference="194" description="Obstacle 4 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle3_velocity0" valueReference="200" description="Obstacle 3 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_position0" valueReference="197" description="Obstacle 4 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 -10">
+    <Int32 name="obstacle4_kind" valueReference="203" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
+    <Int32 name="obstacle4_exempt_capsules" valueReference="204" description="Obstacle 4: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="0"/>
+    <Float64 name="obstacle4_radius" valueReference="205" description="Obstacle 4 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_length" valueReference="206" description="Obstacle 4 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle4_half_extents" valueReference="207" description="Obstacle 4 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_orientation0" valueReference="200" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle4_position0" valueReference="210" description="Obstacle 4 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 -10">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle4_velocity0" valueReference="203" description="Obstacle 4 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle4_orientation0" valueReference="213" description="Obstacle 4 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="obstacle5_kind" valueReference="206" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="5"/>
-    <Int32 name="obstacle5_exempt_capsules" valueReference="207" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="3"/>
-    <Float64 name="obstacle5_radius" valueReference="208" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle5_half_length" valueReference="209" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
-    <Float64 name="obstacle5_half_extents" valueReference="210" description="Obstacle 5 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
+    <Float64 name="obstacle4_velocity0" valueReference="216" description="Obstacle 4 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_position0" valueReference="213" description="Obstacle 5 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 0">
+    <Int32 name="obstacle5_kind" valueReference="219" description="0 none, 1 sphere, 2 cylinder, 3 box, 4 capsule, 5 half-space (solid below the plane through the centre normal to the shape&apos;s z axis)" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="5"/>
+    <Int32 name="obstacle5_exempt_capsules" valueReference="220" description="Obstacle 5: arm capsules exempt from it, bit k for capsule k (0 base, 1 shoulder, ..., 8 end effector); the table exempts 0 and 1 (3)" causality="parameter" variability="fixed" initial="exact" min="0" max="511" start="3"/>
+    <Float64 name="obstacle5_radius" valueReference="221" description="Obstacle 5 radius (sphere, cylinder, capsule)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_length" valueReference="222" description="Obstacle 5 half length along its axis: half the cylinder height, half the capsule segment" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05"/>
+    <Float64 name="obstacle5_half_extents" valueReference="223" description="Obstacle 5 box half edge lengths along its own axes" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="10" start="0.05 0.05 0.05">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_orientation0" valueReference="216" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+    <Float64 name="obstacle5_position0" valueReference="226" description="Obstacle 5 centre at t = 0, base frame" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100" max="100" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="obstacle5_velocity0" valueReference="219" description="Obstacle 5 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
+    <Float64 name="obstacle5_orientation0" valueReference="229" description="Obstacle 5 roll, pitch, yaw about the base x, y, z axes (URDF rpy); the shape&apos;s z axis is a cylinder&apos;s or capsule&apos;s axis" causality="parameter" variability="fixed" initial="exact" unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="obstacle5_velocity0" valueReference="232" description="Obstacle 5 constant velocity, base frame, when not from inputs" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10" max="10" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Gen3Plant" instantiationToken="{97b93755-744f-5e3c-a287-74c6d6c32585}" description="Kinova Gen3 7-DOF arm: rigid-body forward dynamics (modified DH), error-controlled substeps, linearly implicit with stiff friction (co-simulation) or continuous states q, qd (model exchange), optional payload and friction mismatch" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Gen3Plant" instantiationToken="{9c97379c-2f86-50cb-8f9d-758f1e3c59b5}" description="Kinova Gen3 7-DOF arm: rigid-body forward dynamics (modified DH), error-controlled substeps, linearly implicit with stiff friction (co-simulation) or continuous states q, qd (model exchange), optional payload and friction mismatch" generationTool="eapf-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Gen3Plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Gen3Plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -85,6 +88,12 @@
     <Float64 name="max_step" valueReference="75" description="Largest internal step; a communication step h starts with ceil(h/max_step) equal substeps, at most 1e6 (a longer doStep is refused)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.1" start="0.001"/>
     <Int32 name="integrator" valueReference="76" description="0: error-controlled substeps (RK4 with an error estimate; Rosenbrock ROS34PW2, linearly implicit, when friction is stiff); 1: fixed-step RK4, ceil(h/max_step) equal substeps, refuses stiff friction" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Float64 name="tolerance" valueReference="77" description="Local error tolerance per substep (integrator 0), relative and absolute" causality="parameter" variability="fixed" initial="exact" min="1e-12" max="0.01" start="1e-6"/>
+    <Float64 name="payload_inertia[1]" valueReference="78" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[2]" valueReference="79" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[3]" valueReference="80" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="10" start="0"/>
+    <Float64 name="payload_inertia[4]" valueReference="81" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 4" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="payload_inertia[5]" valueReference="82" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 5" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
+    <Float64 name="payload_inertia[6]" valueReference="83" description="Payload inertia about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz, element 6" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-10" max="10" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies=""/>

@@ -4,15 +4,16 @@
 use super::obstacles::{slot_shape, SlotValues};
 use super::variables::{kind, ControllerVars, OBSTACLE_SLOTS};
 use crate::fmi::{ModelError, Values};
-use eapf_core::control::{ComputedTorque, CtcGains};
+use eapf_core::control::{ComputedTorque, CtcGains, IntegralAction};
 use eapf_core::gen3::{self, DOF};
 use eapf_core::geometry::Obstacle;
 use eapf_core::planner::{
     AttractionPoint, FirstOrder, FirstOrderCommand, IntegrationScheme, PlannerConfig,
     VelocityDifference,
 };
+use eapf_core::Payload;
 use eapf_trajopt::{Limits, Options};
-use nalgebra::{SVector, Vector3};
+use nalgebra::{Matrix3, SVector, Vector3};
 
 /// One active obstacle slot.
 #[derive(Debug, Clone, Copy)]
@@ -50,6 +51,13 @@ pub struct ControllerConfig {
     pub slots: heapless::Vec<Slot, OBSTACLE_SLOTS>,
     /// Reactive resynchronisation threshold, rad.
     pub resync_threshold: f64,
+    /// The payload the controller's model carries.
+    pub model_payload: Payload<f64>,
+}
+
+/// The symmetric inertia of `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`, kg·m².
+pub fn inertia_matrix(i: [f64; 6]) -> Matrix3<f64> {
+    Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2])
 }
 
 impl ControllerConfig {
@@ -114,7 +122,21 @@ impl ControllerConfig {
             .validate()
             .map_err(|e| ModelError::new(format!("planner parameters: {e}")))?;
         let gains = CtcGains::uniform(values.get(p.kp)?, values.get(p.kd)?);
-        let controller = ComputedTorque::new(gains, values.get(p.saturate)?)?;
+        let mut controller = ComputedTorque::new(gains, values.get(p.saturate)?)?;
+        if values.get(p.integral_action)? {
+            controller = controller
+                .with_integral(IntegralAction::uniform(
+                    values.get(p.ki)?,
+                    values.get(p.integral_limit)?,
+                ))
+                .map_err(|e| ModelError::new(format!("integral action: {e}")))?;
+        }
+        let model_payload = Payload::new(
+            values.get(p.model_payload_mass)?,
+            Vector3::from(values.get(p.model_payload_com)?),
+            inertia_matrix(values.get(p.model_payload_inertia)?),
+        )
+        .map_err(|e| ModelError::new(format!("model_payload: {e}")))?;
         let limits = Limits {
             velocity: values.get(p.velocity_limit)?,
             acceleration: values.get(p.acceleration_limit)?,
@@ -170,6 +192,7 @@ impl ControllerConfig {
             obstacles_from_inputs: values.get(p.obstacles_from_inputs)?,
             slots,
             resync_threshold: values.get(p.resync_threshold)?,
+            model_payload,
         })
     }
 }

@@ -38,7 +38,7 @@ pub mod runtime;
 pub mod state;
 pub mod variables;
 
-pub use config::{ControllerConfig, Slot};
+pub use config::{inertia_matrix, ControllerConfig, Slot};
 pub use runtime::{
     read_obstacle_inputs, Controller, ControllerOutput, ObstacleInputValues, NO_OBSTACLE_DISTANCE,
 };

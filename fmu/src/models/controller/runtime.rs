@@ -6,7 +6,7 @@ use super::config::ControllerConfig;
 use super::variables::{status, ControllerOutputs, ObstacleInputs, OBSTACLE_SLOTS};
 use crate::fmi::{ModelError, Values};
 use eapf_core::collision::{gen3_capsules, ArmCapsules, GEN3_CAPSULE_COUNT};
-use eapf_core::control::JointReference;
+use eapf_core::control::{CtcState, JointReference};
 use eapf_core::gen3::{self, DOF};
 use eapf_core::geometry::Obstacle;
 use eapf_core::kinematics::{forward_kinematics, ArmData};
@@ -169,7 +169,14 @@ pub struct Controller {
     /// Why the last plan failed (reported at the end of initialisation).
     failure: Option<String>,
     pending: Option<PendingStep>,
+    /// The integral of the joint error (integral action; zero while off).
+    pub(super) ctc: CtcState<f64, DOF>,
 }
+
+/// The control period passed when only the outputs are computed: the
+/// integral's update is discarded there (`advance` commits it with the real
+/// step), and the torques do not depend on it.
+const EVALUATION_DT: f64 = 1.0;
 
 pub(super) fn arr(v: &SVector<f64, DOF>) -> [f64; DOF] {
     (*v).into()
@@ -187,7 +194,10 @@ fn status_of(s: StepStatus) -> i32 {
 impl Controller {
     /// A controller from its configuration (nothing planned yet).
     pub fn new(cfg: ControllerConfig) -> Result<Self, ModelError> {
-        let model = gen3::gen3::<f64>();
+        // The controller's model carries the declared payload (the planner
+        // and the proximity figures use only its kinematics, which a payload
+        // does not change).
+        let model = gen3::gen3::<f64>().with_payload(&cfg.model_payload)?;
         let mut data = ArmData::new();
         forward_kinematics(&model, &mut data, &cfg.goal)?;
         let ee_goal = data.ee_pose().pos;
@@ -205,6 +215,7 @@ impl Controller {
             messages: Vec::new(),
             failure: None,
             pending: None,
+            ctc: CtcState::new(),
         })
     }
 
@@ -404,7 +415,17 @@ impl Controller {
         let (reference, control, st, t_f) = match &self.phase {
             Phase::Unplanned => return Err(ModelError::new("internal: not planned")),
             Phase::Tracking { tracker, .. } => {
-                let out = tracker.update(model, &mut self.data, self.time, q, qd)?;
+                // The integral as it stands (a copy: `advance` commits it).
+                let mut z = self.ctc;
+                let out = tracker.update_with_state(
+                    model,
+                    &mut self.data,
+                    &mut z,
+                    self.time,
+                    EVALUATION_DT,
+                    q,
+                    qd,
+                )?;
                 let t_f = tracker.trajectory().duration();
                 let st = if self.time >= t_f && (q - self.cfg.goal).amax() < self.cfg.goal_tolerance
                 {
@@ -418,10 +439,16 @@ impl Controller {
                 q: hold, status, ..
             } => {
                 let reference = JointReference::hold(*hold);
-                let c = self
-                    .cfg
-                    .controller
-                    .step(model, &mut self.data, q, qd, &reference)?;
+                let mut z = self.ctc;
+                let c = self.cfg.controller.step_with_state(
+                    model,
+                    &mut self.data,
+                    &mut z,
+                    q,
+                    qd,
+                    &reference,
+                    EVALUATION_DT,
+                )?;
                 (reference, c, *status, 0.0)
             }
             Phase::Reactive(r) => {
@@ -434,10 +461,16 @@ impl Controller {
                     qdd: out.qdd,
                 };
                 let reached_at = r.reached_at;
-                let c = self
-                    .cfg
-                    .controller
-                    .step(model, &mut self.data, q, qd, &reference)?;
+                let mut z = self.ctc;
+                let c = self.cfg.controller.step_with_state(
+                    model,
+                    &mut self.data,
+                    &mut z,
+                    q,
+                    qd,
+                    &reference,
+                    EVALUATION_DT,
+                )?;
                 let st = status_of(out.status);
                 self.pending = Some(PendingStep {
                     q: *q,
@@ -519,6 +552,27 @@ impl Controller {
                 "communication step {h} s needs {steps} planner steps, more than the cap of \
                  {MAX_SUBSTEPS_PER_STEP} per doStep; take shorter communication steps"
             )));
+        }
+        if self.cfg.controller.integral.enabled {
+            // The integral advances by the error of the outputs at t over
+            // the step h (explicit Euler, anti-windup: `step_with_state`).
+            let out = self.evaluate(q, qd, inputs)?;
+            let reference = JointReference {
+                q: SVector::from(out.q_d),
+                qd: SVector::from(out.qd_d),
+                qdd: SVector::from(out.qdd_d),
+            };
+            let mut z = self.ctc;
+            self.cfg.controller.step_with_state(
+                &self.model,
+                &mut self.data,
+                &mut z,
+                q,
+                qd,
+                &reference,
+                h,
+            )?;
+            self.ctc = z;
         }
         let motion = self.obstacle_motion(inputs);
         let obstacles = self.build_obstacles(&motion)?;

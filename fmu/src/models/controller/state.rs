@@ -1,6 +1,7 @@
 //! The controller's part of the FMU state: time, phase, and the
 //! trajectory's control points (plan-then-track) or the reactive planner's
-//! constant-size snapshot, little-endian; every field checked on restore.
+//! constant-size snapshot, then the integral of the computed-torque error
+//! (7 f64), little-endian; every field checked on restore.
 
 use super::runtime::{arr, Controller, Phase, Reactive, Tracker};
 use super::variables::status;
@@ -42,6 +43,7 @@ impl Controller {
                 write_snapshot(w, &r.planner.snapshot());
             }
         }
+        self.ctc.integral().iter().for_each(|x| w.f64(*x));
         w.u32(self.messages.len() as u32);
         for m in &self.messages {
             w.bytes(m.as_bytes());
@@ -130,6 +132,11 @@ impl Controller {
             }
             _ => return Err(e("controller state: bad phase".into())),
         }
+        // The integral action's state (zero while it is off), finite.
+        let z = vec(r)?;
+        self.ctc
+            .set_integral(z)
+            .map_err(|_| e("controller state: non-finite integral".into()))?;
         let n = r.u32().map_err(e)? as usize;
         let mut msgs = Vec::new();
         for _ in 0..n.min(1024) {

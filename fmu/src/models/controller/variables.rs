@@ -4,7 +4,7 @@
 
 use crate::declare_variables;
 use crate::fmi::{Flag, Int, Real, Reals, Spec, TableBuilder};
-use crate::models::gen3_plant::joint_ranges;
+use crate::models::gen3_plant::{joint_ranges, INERTIA_RANGES};
 use eapf_core::field::FieldParams;
 use eapf_core::gen3::{self, DOF};
 use eapf_core::planner::first_order::{FIRST_ORDER_BRAKING, FIRST_ORDER_STEP};
@@ -417,6 +417,45 @@ declare_variables! {
         resync_threshold: Real = t.real(
             Spec::parameter("resync_threshold").start(0.05).range(0.0, 10.0).unit("rad")
                 .describe("Reactive mode: the planner restarts from the measured state when they differ by more than this"),
+        ),
+        /// `model_payload_mass`, kg: the payload the controller's model
+        /// carries (`eapf_core::Payload`; 0–20 kg as the plant's
+        /// `payload_mass`, a bound for studies, not a Kinova rating).
+        model_payload_mass: Real = t.real(
+            Spec::parameter("model_payload_mass").start(0.0).range(0.0, 20.0).unit("kg")
+                .describe("Payload mass the controller's model assumes (computed torque compensates it)"),
+        ),
+        /// `model_payload_com`, m, end-effector frame.
+        model_payload_com: Reals<3> = t.reals(
+            Spec::parameter("model_payload_com").start(0.0).range(-1.0, 1.0).unit("m").xyz()
+                .describe("Centre of mass of the controller model's payload in the end-effector frame"),
+        ),
+        /// `model_payload_inertia`, kg·m²: `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`
+        /// about the centre of mass, end-effector axes (all 0: a point mass;
+        /// else positive definite, checked by `Payload::new`).
+        model_payload_inertia: Reals<6> = t.reals(
+            Spec::parameter("model_payload_inertia").start(0.0).ranges(&INERTIA_RANGES).unit("kg.m2")
+                .describe("Inertia of the controller model's payload about its centre of mass, end-effector axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz"),
+        ),
+        /// `integral_action`: computed torque with integral action
+        /// (`eapf_core::control::IntegralAction`; off: the paper's PD law).
+        integral_action: Flag = t.flag(
+            Spec::parameter("integral_action").start(false)
+                .describe("Computed torque with integral action and anti-windup (off: the paper's PD law)"),
+        ),
+        /// `ki`, 1/s³ (stable with the exact model when `ki < kd kp`).
+        /// Start 27.44 = K_p K_d / 20 at the default gains, the project's
+        /// choice (`IntegralAction::for_gains`, the robustness table of
+        /// docs/e-apf.md).
+        ki: Real = t.real(
+            Spec::parameter("ki").start(49.0 * 11.2 / 20.0).range(0.0, 1e5).unit("1/s3")
+                .describe("Integral gain (stable with an exact model when ki < kd kp; start kp kd / 20)"),
+        ),
+        /// `integral_limit`, rad·s: anti-windup bound on |∫ e dt| per joint
+        /// (start 2, `IntegralAction::for_gains`).
+        integral_limit: Real = t.real(
+            Spec::parameter("integral_limit").start(2.0).range(1e-9, 1e3).unit("rad.s")
+                .describe("Anti-windup bound on the integral of the joint error per joint"),
         ),
     }
 }

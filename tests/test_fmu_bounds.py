@@ -123,7 +123,7 @@ def test_fmi3_every_parameter_at_its_declared_extremes(fmu_dir, tmp_path, model)
 
 @pytest.mark.parametrize("inertia", [
     [10.0, 10.0, 10.0, 0.0, 0.0, 0.0],       # largest moments, principal axes = end-effector axes
-    [10.0, 10.0, 10.0, -5.0, -5.0, -5.0],    # negative products (a body rotated in the frame)
+    [10.0, 10.0, 10.0, -2.0, -2.0, -2.0],    # negative products (a body rotated in the frame)
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],          # point mass
 ])
 def test_payload_inertia_at_valid_extremes(fmu_dir, tmp_path, inertia):

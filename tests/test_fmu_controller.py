@@ -189,8 +189,9 @@ def reseal(body):
 # The reactive controller's state ends with its planner snapshot (fmu/README.md,
 # "FMU state"): ... q (7 f64), qd (7 f64), time f64, steps u32, stall_count u32,
 # best_goal_distance f64, escapes u32, walk_left u32, sub_goal (7 f64),
-# rng_state u64, reached u8, then the message count u32 and the checksum u64.
-SNAPSHOT_FROM_END = {"rng_state": 21, "q": 12 + 209}
+# rng_state u64, reached u8; then the integral of the computed-torque error (7 f64), the
+# message count u32 and the checksum u64.
+SNAPSHOT_FROM_END = {"rng_state": 21 + 56, "q": 12 + 56 + 209, "integral": 12 + 56}
 
 
 def test_reactive_state_is_constant_size_and_validated(fmu_dir, tmp_path):
@@ -217,13 +218,16 @@ def test_reactive_state_is_constant_size_and_validated(fmu_dir, tmp_path):
     assert np.array_equal(bits(first), bits(third))
 
     assert reseal(blob[:-8]) == blob  # the independent checksum agrees
-    assert blob[-12:-8] == bytes(4)  # no pending messages: the snapshot ends 12 B before the end
+    assert blob[-12:-8] == bytes(4)  # no pending messages: the integral ends 12 B before the end
+    integral = len(blob) - SNAPSHOT_FROM_END["integral"]
+    assert blob[integral:integral + 56] == bytes(56)  # integral action off: a zero integral
     rng = len(blob) - SNAPSHOT_FROM_END["rng_state"]
     assert int.from_bytes(blob[rng:rng + 8], "little") != 0
     q = len(blob) - SNAPSHOT_FROM_END["q"]
     c = closed_loop(fmu_dir, tmp_path, "c")
     for at, value, text in [(rng, bytes(8), "generator state is 0"),
-                            (q + 16, struct.pack("<d", math.nan), "q is not finite")]:
+                            (q + 16, struct.pack("<d", math.nan), "q is not finite"),
+                            (integral + 8, struct.pack("<d", math.inf), "non-finite integral")]:
         bad = reseal(blob[:at] + value + blob[at + len(value):-8])
         c.messages.clear()
         assert c.status(c.fmu.deSerializeFMUstate, bad) == ERROR

@@ -11,7 +11,7 @@ runs have NaN for q and qd at t = 0, and for the plant's tau at the last t.
 Both masters use the step-then-exchange (Jacobi) order: every FMU steps, then
 the outputs go to the connected inputs. The controller's tau read after its
 step to t_k is computed from the plant's state at t_k-1, so the plant runs one
-step behind the order the FMUs expect (eapf_sim::pipeline::StepOrder,
+step behind the order the FMUs expect (eapf_pipeline::StepOrder,
 fmu/README.md "Stepping order"). Gen3ClosedLoop has no connections: it gives
 the expected order in any master.
 

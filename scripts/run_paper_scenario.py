@@ -21,7 +21,7 @@ Gen3Plant FMU and the Gen3Controller FMU over fmpy's low-level FMU2Slave at
                              beside fmpy's
 
 Order of operations at every communication point t_k = k h (the same as the
-Rust-native loop eapf_sim::pipeline::track, so both agree to rounding):
+Rust-native loop eapf_pipeline::track, so both agree to rounding):
 
     1. read the plant's outputs q(t_k), qd(t_k)
     2. set them as the controller's inputs; read tau(t_k) and the other
@@ -51,7 +51,7 @@ from fmi_harness import DOF, Slave, names  # scripts/fmi_harness.py
 
 ROOT = Path(__file__).resolve().parent.parent
 H = 1e-3  # communication step: the paper's 1 ms control loop
-SETTLE = 1.0  # s simulated after T_f (eapf_sim::pipeline::ClosedLoopConfig default)
+SETTLE = 1.0  # s simulated after T_f (eapf_pipeline::ClosedLoopConfig default)
 GOAL_TOLERANCE = 0.01  # rad, ‖q − q_g‖∞ (ClosedLoopConfig default)
 
 # The paper's reported times (Section VI): APF 2.0426 s, E-APF 2.1216 s.
@@ -82,7 +82,7 @@ RUNS_FIRST_ORDER = {
 
 
 # Controller outputs recorded each step, and the CSV column each becomes
-# (the native CSV's names: sim/src/pipeline.rs write_csv).
+# (the native CSV's names: pipeline/src/closed_loop.rs write_csv).
 CTRL_REAL = (names("tau") + names("q_d") + names("qd_d") + names("qdd_d") + names("ee_position", 3)
              + names("ee_velocity", 3) + ["goal_distance", "goal_speed", "obstacle_distance", "obstacle_speed",
                                           "min_clearance", "goal_error", "T_f"])
@@ -187,7 +187,7 @@ def cosimulate(plant_fmu, controller_fmu, workdir, controller_params=None, plant
 
 
 def metrics(table, t_f, goal_tolerance=GOAL_TOLERANCE):
-    """The native loop's LoopMetrics (sim/src/pipeline.rs) from a table."""
+    """The native loop's LoopMetrics (pipeline/src/closed_loop.rs) from a table."""
     cols = {n: i for i, n in enumerate(csv_columns())}
     col = lambda p: table[:, [cols[f"{p}_{i}"] for i in range(1, DOF + 1)]]  # noqa: E731
     t = table[:, cols["t"]]

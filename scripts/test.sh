@@ -45,4 +45,17 @@ step "coverage-guided fuzzing (cargo-fuzz + ASan, nightly only; corpus, regressi
 bash scripts/fuzz.sh --runs "${EAPF_FUZZ_RUNS:-3000}" --seed 1
 
 step "pytest (Python tests: Pinocchio, fmpy, firmware on QEMU, trajectories, C ABI)"
-"$PY" -m pytest -q tests
+# One process per test file, the FMUs built once before: a file's native libraries
+# (the FMUs loaded by fmpy, libcosim and Ecos in process, Pinocchio, coal) cannot
+# affect another's, and a crash in one file is reported with every other file's
+# result instead of ending the run. `pytest tests` runs them all in one process.
+PYTHON="$PY" bash scripts/build_fmus.sh >/dev/null
+failed=()
+for f in tests/test_*.py; do
+  printf -- '---- %s\n' "$f"
+  EAPF_SKIP_FMU_BUILD=1 "$PY" -m pytest -q "$f" || failed+=("$f (exit $?)")
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  printf 'pytest failed: %s\n' "${failed[@]}" >&2
+  exit 1
+fi

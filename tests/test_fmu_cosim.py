@@ -200,7 +200,7 @@ def test_main_job_writes_every_output(fmu_dir, tmp_path):
 # libcosim (pip libcosimpy) and Ecos (pip ecospy) run the FMUs and the SSP of
 # scripts/write_ssp.py. Both step every FMU, then exchange values (Jacobi), so
 # the two-FMU runs are compared with the Rust closed loop in the same order
-# (`closed_loop --order step-then-exchange`, eapf_sim::pipeline::StepOrder):
+# (`closed_loop --order step-then-exchange`, eapf_pipeline::StepOrder):
 # the controller's tau from the plant's state one step old. The closed-loop FMU
 # has no connections and is compared with the default order. Tolerance: the
 # native CSV's 10 significant digits (rtol 1e-9) plus an absolute floor per

@@ -147,3 +147,28 @@ fn the_fmi_layer_knows_no_model_and_no_module_circles() {
         }
     }
 }
+
+/// The shipped library builds on libraries only: no host-program crate
+/// (`eapf-sim`: argument parsing, random scene generators) among the FMU
+/// crate's normal dependencies, and none in what `eapf-pipeline` pulls in.
+#[test]
+fn the_fmu_library_depends_on_no_program_crate() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for manifest in [root.join("Cargo.toml"), root.join("../pipeline/Cargo.toml")] {
+        let text = std::fs::read_to_string(&manifest).unwrap();
+        let deps = text
+            .split("[dependencies]")
+            .nth(1)
+            .expect("a [dependencies] table")
+            .split("\n[")
+            .next()
+            .unwrap();
+        for program in ["eapf-sim", "clap", "rand"] {
+            assert!(
+                !deps.lines().any(|l| l.trim_start().starts_with(program)),
+                "{}: depends on {program}",
+                manifest.display()
+            );
+        }
+    }
+}

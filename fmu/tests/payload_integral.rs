@@ -2,7 +2,7 @@
 //! a payload in the plant (`payload_mass`, `payload_inertia`) and friction,
 //! and the controller's `integral_action` / `ki` / `integral_limit` and
 //! `model_payload_*`, equals the native closed loop
-//! (`eapf_sim::pipeline::track`, the same configuration) tick for tick, and
+//! (`eapf_pipeline::track`, the same configuration) tick for tick, and
 //! shows the robustness result of docs/e-apf.md: without integral action the
 //! unmodelled payload leaves a steady error, with it (or with the payload in
 //! the controller's model) the arm arrives within 0.01 rad.
@@ -13,8 +13,7 @@ use eapf_core::planner::PlannerConfig;
 use eapf_core::plant::PlantConfig;
 use eapf_core::Payload;
 use eapf_fmu::fmi::Instance;
-use eapf_sim::pipeline::{plan_and_optimise, track, ClosedLoopConfig};
-use eapf_sim::scenes::paper_scene;
+use eapf_pipeline::{paper_scene, plan_and_optimise, track, ClosedLoopConfig};
 use eapf_trajopt::{Limits, Options};
 use nalgebra::{Matrix3, SVector, Vector3};
 

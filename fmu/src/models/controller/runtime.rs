@@ -14,8 +14,7 @@ use eapf_core::model::ArmModel;
 use eapf_core::planner::{Goal, Planner, PlannerOutput, StepStatus};
 use eapf_core::plant::MAX_SUBSTEPS_PER_STEP;
 use eapf_core::tracking::TrajectoryTracker;
-use eapf_sim::pipeline::{ee_proximity, plan_and_optimise, PipelineError};
-use eapf_sim::scenes::Scene;
+use eapf_pipeline::{ee_proximity, plan_and_optimise, PipelineError, Scene};
 use eapf_trajopt::MAX_CONTROL_POINTS;
 use nalgebra::{SVector, Vector3};
 

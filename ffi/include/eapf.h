@@ -608,6 +608,22 @@ struct eapf_planner_config {
   uint32_t escape_max_escapes;
   /// Escape: seed of the deterministic random directions.
   uint64_t escape_seed;
+  /// Sampled escape on (the default presets; docs/reach.md): sub-goals from
+  /// a bounded bidirectional tree over certified segments. Off: the random
+  /// walk (a sub-goal in a random direction, approached through the field).
+  uint8_t escape_sampling_enabled;
+  /// Sampled escape: clearance every certified segment keeps, m (≥ the
+  /// collision margin).
+  double escape_sampling_clearance;
+  /// Sampled escape: longest tree extension, rad (joint-space norm).
+  double escape_sampling_extension;
+  /// Sampled escape: samples per search.
+  uint32_t escape_sampling_iterations;
+  /// Sampled escape: acceleration along a followed segment, rad/s² (largest
+  /// joint).
+  double escape_sampling_acceleration;
+  /// Sampled escape: planner steps one escape may follow sampled sub-goals.
+  uint32_t escape_sampling_walk_budget;
   /// Self-collision avoidance (repulsion between the arm's checked capsule
   /// pairs) on/off.
   uint8_t self_collision_enabled;

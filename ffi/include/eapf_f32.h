@@ -91,6 +91,12 @@ struct eapf_planner_config_f32 {
   uint32_t escape_walk_steps;
   uint32_t escape_max_escapes;
   uint64_t escape_seed;
+  uint8_t escape_sampling_enabled;
+  float escape_sampling_clearance;
+  float escape_sampling_extension;
+  uint32_t escape_sampling_iterations;
+  float escape_sampling_acceleration;
+  uint32_t escape_sampling_walk_budget;
   uint8_t self_collision_enabled;
   float self_collision_influence;
   float virtual_mass;

@@ -323,6 +323,22 @@ pub struct EapfPlannerConfig<T> {
     pub escape_max_escapes: u32,
     /// Escape: seed of the deterministic random directions.
     pub escape_seed: u64,
+    /// Sampled escape on (the default presets; docs/reach.md): sub-goals from
+    /// a bounded bidirectional tree over certified segments. Off: the random
+    /// walk (a sub-goal in a random direction, approached through the field).
+    pub escape_sampling_enabled: u8,
+    /// Sampled escape: clearance every certified segment keeps, m (≥ the
+    /// collision margin).
+    pub escape_sampling_clearance: T,
+    /// Sampled escape: longest tree extension, rad (joint-space norm).
+    pub escape_sampling_extension: T,
+    /// Sampled escape: samples per search.
+    pub escape_sampling_iterations: u32,
+    /// Sampled escape: acceleration along a followed segment, rad/s² (largest
+    /// joint).
+    pub escape_sampling_acceleration: T,
+    /// Sampled escape: planner steps one escape may follow sampled sub-goals.
+    pub escape_sampling_walk_budget: u32,
     /// Self-collision avoidance (repulsion between the arm's checked capsule
     /// pairs) on/off.
     pub self_collision_enabled: u8,
@@ -487,6 +503,12 @@ pub(crate) fn flat<T: Real>(c: &PlannerConfig<T, EAPF_DOF>) -> EapfPlannerConfig
         escape_walk_steps: c.escape.walk_steps,
         escape_max_escapes: c.escape.max_escapes,
         escape_seed: c.escape.seed,
+        escape_sampling_enabled: c.escape.sampling.enabled as u8,
+        escape_sampling_clearance: c.escape.sampling.clearance,
+        escape_sampling_extension: c.escape.sampling.extension,
+        escape_sampling_iterations: c.escape.sampling.iterations,
+        escape_sampling_acceleration: c.escape.sampling.acceleration,
+        escape_sampling_walk_budget: c.escape.sampling.walk_budget,
         self_collision_enabled: c.self_collision.enabled as u8,
         self_collision_influence: c.self_collision.influence,
         virtual_mass: c.virtual_mass,
@@ -657,11 +679,13 @@ pub(crate) fn config_of<T: Real>(c: &EapfPlannerConfig<T>) -> Res<PlannerConfig<
             walk_steps: c.escape_walk_steps,
             max_escapes: c.escape_max_escapes,
             seed: c.escape_seed,
-            // Not in the C configuration yet: the C ABI keeps the random-walk
-            // escape (eapf_core::planner::SampledEscape off).
             sampling: eapf_core::planner::SampledEscape {
-                enabled: false,
-                ..eapf_core::planner::SampledEscape::project_default()
+                enabled: flag(c.escape_sampling_enabled),
+                clearance: c.escape_sampling_clearance,
+                extension: c.escape_sampling_extension,
+                iterations: c.escape_sampling_iterations,
+                acceleration: c.escape_sampling_acceleration,
+                walk_budget: c.escape_sampling_walk_budget,
             },
         },
         self_collision: SelfCollisionField {
@@ -1138,4 +1162,58 @@ pub unsafe extern "C" fn eapf_planner_plan_path(
         waypoints_len,
         result,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use eapf_core::gen3::gen3;
+
+    /// Every core preset, and each with the fields a C user edits most
+    /// (escape kind and its parameters, self-collision, scheme), survives
+    /// core → C struct → core unchanged, in both precisions: the C face
+    /// carries every field of `PlannerConfig` (the sampled escape was once
+    /// missing, so a C user always got the random walk).
+    fn round_trips<T: Real>() {
+        let model = gen3::<T>();
+        let presets = [
+            PlannerConfig::eapf(&model),
+            PlannerConfig::apf(&model),
+            PlannerConfig::paper_eapf(&model),
+            PlannerConfig::paper_apf(&model),
+            PlannerConfig::first_order_step_apf(&model),
+            PlannerConfig::first_order_step_eapf(&model),
+            PlannerConfig::first_order_velocity_apf(&model),
+            PlannerConfig::first_order_velocity_eapf(&model),
+        ];
+        for (k, p) in presets.into_iter().enumerate() {
+            let mut edited = p;
+            edited.escape.enabled = true;
+            edited.escape.sampling.enabled = !p.escape.sampling.enabled;
+            edited.escape.sampling.iterations = 321;
+            edited.escape.sampling.walk_budget = 77;
+            edited.escape.sampling.extension = T::lit(0.25);
+            edited.self_collision.enabled = !p.self_collision.enabled;
+            edited.escape.seed = 0xDEAD_BEEF;
+            for c in [p, edited] {
+                let back = config_of(&flat(&c)).expect("a valid configuration converts");
+                assert_eq!(back, c, "preset {k}");
+            }
+        }
+        assert!(PlannerConfig::eapf(&model).escape.sampling.enabled);
+        assert_eq!(
+            flat(&PlannerConfig::eapf(&model)).escape_sampling_enabled,
+            1
+        );
+    }
+
+    #[test]
+    fn the_c_configuration_carries_every_core_field_f64() {
+        round_trips::<f64>();
+    }
+
+    #[test]
+    fn the_c_configuration_carries_every_core_field_f32() {
+        round_trips::<f32>();
+    }
 }

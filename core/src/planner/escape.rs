@@ -52,6 +52,11 @@ pub const VISIBILITY_TESTS: u32 = 6;
 /// [`crate::motion_guard::MAX_ADVANCE_ITERATIONS`] clearance evaluations).
 pub const CERTIFY_CALLS: u32 = 8;
 
+/// Most samples one search may draw (a project bound on the cost of one
+/// planner step: each sample costs up to two extensions of
+/// [`CERTIFY_CALLS`] guard calls; the default is 200).
+pub const MAX_SAMPLED_ITERATIONS: u32 = 10_000;
+
 /// The sampled escape's parameters (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampledEscape<T> {
@@ -103,6 +108,11 @@ impl<T: Real> SampledEscape<T> {
         {
             return Err(Error::OutOfRange(
                 "sampled escape: clearance >= 0, extension, acceleration, iterations, walk_budget > 0",
+            ));
+        }
+        if self.iterations > MAX_SAMPLED_ITERATIONS {
+            return Err(Error::OutOfRange(
+                "sampled escape: iterations <= 10000 (bounded cost of one planner step)",
             ));
         }
         Ok(())

@@ -24,7 +24,7 @@ fn bench_planner<T: Real>(c: &mut Criterion, name: &str) {
     let obstacles = paper_obstacles::<T>().expect("paper obstacles");
     let goal = Goal::Joint(paper_goal());
     // States along the default plan: realistic proximity to the obstacles.
-    let path: PlannedPath<T, 7, 256> = plan(
+    let path: PlannedPath<T, 7, 1024> = plan(
         &model,
         &arm,
         &obstacles,

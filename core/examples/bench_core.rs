@@ -291,7 +291,7 @@ fn run_control<T: Real>(suffix: &str, mode: Mode) {
     let paper = paper_obstacles::<T>().expect("paper scene");
     let ten = ten_obstacles::<T>();
     let goal = Goal::Joint(paper_goal());
-    let path: PlannedPath<T, 7, 256> = plan(
+    let path: PlannedPath<T, 7, 1024> = plan(
         &model,
         &arm,
         &paper,

@@ -53,6 +53,7 @@ typedef double real;
 #define SETTLED 1000        /* ticks at the goal before the next one (1 s) */
 #define RESYNC 0.05         /* reactive: restart the planner beyond this error, rad */
 #define RSS_EVERY 10000     /* ticks between resident-memory samples */
+#define SOAK_MAX_WAYPOINTS 2048 /* waypoint rows a whole-path plan may return */
 #define ARRIVED 0.01        /* at the goal: within this, rad, and slower than this, rad/s */
 
 #define CHECK(call)                                                               \
@@ -146,7 +147,7 @@ int main(int argc, char **argv) {
     TY(trajectory_sample) sample;
     TY(plan_result) result;
     TY(clearance) cl;
-    static real waypoints[8 * EAPF_MAX_WAYPOINTS];
+    static real waypoints[8 * SOAK_MAX_WAYPOINTS];
     static real points[7 * EAPF_MAX_CONTROL_POINTS];
     real goals[2][EAPF_DOF], kp[EAPF_DOF], kd[EAPF_DOF], zero[EAPF_DOF] = {0};
     real q[EAPF_DOF], qd[EAPF_DOF], q1[EAPF_DOF], qd1[EAPF_DOF], pstate[EAPF_DOF];
@@ -220,11 +221,11 @@ int main(int argc, char **argv) {
                                             &planner));
                 CHECK(FN(eapf_planner_sync)(planner, q, EAPF_DOF, qd, EAPF_DOF));
             } else {
-                size_t n, rows;
+                size_t n, rows, stride;
                 real duration;
                 CHECK(FN(eapf_planner_plan_path)(model, scene, &config, EAPF_GOAL_KIND_JOINT,
                                                  goal, EAPF_DOF, q, EAPF_DOF, (real)0.05,
-                                                 waypoints, 8 * EAPF_MAX_WAYPOINTS, &result));
+                                                 waypoints, 8 * SOAK_MAX_WAYPOINTS, &result));
                 rows = result.waypoint_count;
                 /* Control points: start, the waypoints, the goal; at least 6 (a
                    quintic B-spline): the ends repeated (zero end derivatives). */
@@ -232,8 +233,14 @@ int main(int argc, char **argv) {
                 for (i = 0; i < 3; ++i) {
                     memcpy(&points[7 * n++], q, sizeof q);
                 }
-                for (k = 0; k < (int)rows && n < EAPF_MAX_CONTROL_POINTS - 3; ++k) {
+                /* Every stride-th waypoint and the last, so that the whole path
+                   fits the control points however many waypoints it has. */
+                stride = rows / (EAPF_MAX_CONTROL_POINTS - 7) + 1;
+                for (k = 0; k < (int)rows; k += (int)stride) {
                     memcpy(&points[7 * n++], &waypoints[8 * k + 1], sizeof q);
+                }
+                if (rows > 0 && (rows - 1) % stride != 0) {
+                    memcpy(&points[7 * n++], &waypoints[8 * (rows - 1) + 1], sizeof q);
                 }
                 for (i = 0; i < 3; ++i) {
                     memcpy(&points[7 * n++], goal, sizeof q);

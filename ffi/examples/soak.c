@@ -188,7 +188,12 @@ int main(int argc, char **argv) {
             moved = base[k];
             for (i = 0; i < 3; ++i) {
                 moved.centre[i] += (real)(AMPLITUDE * sin(w * t) * DIRECTION[k][i]);
-                moved.velocity[i] = (real)(AMPLITUDE * w * cos(w * t) * DIRECTION[k][i]);
+                /* Plan mode plans whole paths against a snapshot: a whole-path plan
+                   moves obstacles along their velocities (constant-velocity
+                   prediction), which for these 7-13 s oscillations over a
+                   multi-second plan would predict them up to 20 cm off. */
+                moved.velocity[i] =
+                    reactive ? (real)(AMPLITUDE * w * cos(w * t) * DIRECTION[k][i]) : (real)0;
                 if (moved.shape == EAPF_SHAPE_CAPSULE) {
                     moved.axis[i] += (real)(AMPLITUDE * sin(w * t) * DIRECTION[k][i]);
                 }
@@ -242,8 +247,14 @@ int main(int argc, char **argv) {
                 if (rows > 0 && (rows - 1) % stride != 0) {
                     memcpy(&points[7 * n++], &waypoints[8 * (rows - 1) + 1], sizeof q);
                 }
+                /* A plan that did not reach ends where it stopped, never with a
+                   jump to the goal (the next segment plans again from there). */
                 for (i = 0; i < 3; ++i) {
-                    memcpy(&points[7 * n++], goal, sizeof q);
+                    memcpy(&points[7 * n++],
+                           result.outcome == EAPF_PLAN_OUTCOME_REACHED || rows == 0
+                               ? goal
+                               : &waypoints[8 * (rows - 1) + 1],
+                           sizeof q);
                 }
                 /* The planner's virtual time, with a margin for the smoothing. */
                 duration = rows > 0 ? (real)(1.5 * (double)waypoints[8 * (rows - 1)] + 1.0)

@@ -154,7 +154,11 @@ def fmu_run(ticks: int, mode: int) -> str:
             w = 2 * math.pi / PERIOD[k]
             sn, cs = math.sin(w * t), math.cos(w * t)
             vals += [base[k][i] + AMPLITUDE * sn * DIRECTION[k][i] for i in range(3)]
-            vals += [AMPLITUDE * w * cs * DIRECTION[k][i] for i in range(3)]
+            # Plan-then-track plans against a snapshot (zero velocities): the plan
+            # would move the obstacles along their velocities, a constant-velocity
+            # prediction that these oscillations break (as in ffi/examples/soak.c).
+            vals += [AMPLITUDE * w * cs * DIRECTION[k][i] if mode == 1 else 0.0
+                     for i in range(3)]
         return vals
 
     def begin(t, q, qd, goal):

@@ -36,6 +36,11 @@ pub enum Error {
     GoalInCollision(crate::collision::Contact),
 }
 
+/// The core's errors are errors of the language's own trait (`core::error`,
+/// usable with `?` into `Box<dyn Error>` and error-reporting crates, also in
+/// `no_std`).
+impl core::error::Error for Error {}
+
 impl core::fmt::Display for Error {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {

@@ -30,6 +30,15 @@ impl From<Error> for PipelineError {
     }
 }
 
+impl std::error::Error for PipelineError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            PipelineError::Planner(_) => None,
+            PipelineError::Core(e) => Some(e),
+        }
+    }
+}
+
 impl std::fmt::Display for PipelineError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

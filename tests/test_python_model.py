@@ -278,7 +278,8 @@ def test_bad_input_raises_typed_errors():
         m.point_jacobian(z, -1, [0, 0, 0])
     with pytest.raises(eapf.NegativeMassError) as e:
         m.with_payload(-0.1)
-    assert e.value.link == 7
+    # The payload, not a link, is at fault: no link index, the message names it.
+    assert e.value.link is None and "payload" in str(e.value)
     with pytest.raises(eapf.NonFiniteError):
         m.with_payload(float("nan"))
     with pytest.raises(eapf.OutOfRangeError):

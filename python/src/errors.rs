@@ -95,11 +95,13 @@ pub fn core_in(e: Error, context: Option<&str>) -> PyErr {
         ("kind", Some(kind.to_string())),
         ("what", what.map(str::to_string)),
     ];
-    if link.is_some() {
-        attrs.push(("link", link.map(|l| l.to_string())));
+    // A payload at fault (not a link): `link` is None, the message says "payload".
+    let link = link.map(|l| (l != eapf_core::payload::PAYLOAD).then_some(l));
+    if let Some(l) = link {
+        attrs.push(("link", l.map(|l| l.to_string())));
     }
     let err = raise(class_name, message, &attrs);
-    if let Some(l) = link {
+    if let Some(Some(l)) = link {
         // `link` as an int, not a string.
         Python::attach(|py| {
             let _ = err.value(py).setattr("link", l);

@@ -11,9 +11,7 @@ use eapf_core::geometry::{Obstacle, Shape};
 use eapf_core::kinematics::{forward_kinematics, ArmData};
 use eapf_core::planner::*;
 use eapf_core::scene::{paper_goal, paper_obstacles, paper_start};
-use nalgebra::{SVector, Vector3};
-
-type Q = SVector<f64, 7>;
+use nalgebra::Vector3;
 
 fn path(obstacles: &[Obstacle<f64>]) -> (Vec<Waypoint<f64, 7>>, PlanSummary<f64, 7>) {
     let model = gen3::<f64>();
@@ -111,15 +109,27 @@ fn a_sphere_crossing_the_static_path_is_avoided_where_it_is() {
 }
 
 #[test]
-fn static_obstacles_plan_exactly_as_before() {
-    // Zero velocities take the static path: bit-identical to planning the same
-    // obstacles (no advancing, no copies).
+fn static_obstacles_plan_along_the_streaming_planners_states() {
+    // Zero velocities take the path without advancing: the whole-path plan's
+    // last waypoint and step count are the streaming planner's, run step by
+    // step on the same obstacles (an independent loop over `Planner::step`).
+    let model = gen3::<f64>();
+    let arm = gen3_capsules::<f64>();
     let base = paper_obstacles::<f64>().unwrap();
     let (a, sa) = path(&base);
-    let shifted: Vec<Obstacle<f64>> = base.iter().map(|o| o.advanced(0.0).unwrap()).collect();
-    let (b, sb) = path(&shifted);
-    assert_eq!(sa.steps, sb.steps);
-    assert_eq!(a.len(), b.len());
-    assert!(a.iter().zip(&b).all(|(x, y)| x.q == y.q && x.t == y.t));
-    let _: Q = a[0].q;
+    let cfg = PlannerConfig::eapf(&model);
+    let mut p = Planner::new(&model, cfg, Goal::Joint(paper_goal()), paper_start()).unwrap();
+    let mut last = paper_start();
+    let mut steps = 0;
+    for _ in 0..cfg.max_steps {
+        let o = p.step(&model, &arm, &base).unwrap();
+        last = o.q;
+        steps += 1;
+        if o.status != StepStatus::Moving && o.status != StepStatus::Escaping {
+            break;
+        }
+    }
+    assert_eq!(sa.steps, steps);
+    assert_eq!(a.last().unwrap().q, last);
+    assert_eq!(a.last().unwrap().t, p.time());
 }

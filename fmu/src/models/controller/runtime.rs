@@ -170,12 +170,26 @@ pub struct Controller {
     pending: Option<PendingStep>,
     /// The integral of the joint error (integral action; zero while off).
     pub(super) ctc: CtcState<f64, DOF>,
+    /// The reference of the last evaluation and what it was for (time,
+    /// measured q, q̇, obstacle inputs): `advance` commits the integral with
+    /// it instead of evaluating again.
+    last_reference: Option<EvaluatedReference>,
 }
 
 /// The control period passed when only the outputs are computed: the
 /// integral's update is discarded there (`advance` commits it with the real
 /// step), and the torques do not depend on it.
 const EVALUATION_DT: f64 = 1.0;
+
+/// A reference and what it was computed for: time, measured q, q̇ and the
+/// obstacle inputs.
+type EvaluatedReference = (
+    f64,
+    SVector<f64, DOF>,
+    SVector<f64, DOF>,
+    ObstacleInputValues,
+    JointReference<f64, DOF>,
+);
 
 pub(super) fn arr(v: &SVector<f64, DOF>) -> [f64; DOF] {
     (*v).into()
@@ -215,6 +229,7 @@ impl Controller {
             failure: None,
             pending: None,
             ctc: CtcState::new(),
+            last_reference: None,
         })
     }
 
@@ -495,6 +510,7 @@ impl Controller {
                 NO_OBSTACLE_DISTANCE
             }
         };
+        self.last_reference = Some((self.time, *q, *qd, *inputs, reference));
         Ok(ControllerOutput {
             tau: arr(&control.tau),
             q_d: arr(&reference.q),
@@ -555,11 +571,21 @@ impl Controller {
         if self.cfg.controller.integral.enabled {
             // The integral advances by the error of the outputs at t over
             // the step h (explicit Euler, anti-windup: `step_with_state`).
-            let out = self.evaluate(q, qd, inputs)?;
-            let reference = JointReference {
-                q: SVector::from(out.q_d),
-                qd: SVector::from(out.qd_d),
-                qdd: SVector::from(out.qdd_d),
+            let reference = match self.last_reference {
+                Some((t0, q0, qd0, i0, r))
+                    if t0 == self.time && q0 == *q && qd0 == *qd && i0 == *inputs =>
+                {
+                    r
+                }
+                // The master stepped without reading the outputs.
+                _ => {
+                    let out = self.evaluate(q, qd, inputs)?;
+                    JointReference {
+                        q: SVector::from(out.q_d),
+                        qd: SVector::from(out.qd_d),
+                        qdd: SVector::from(out.qdd_d),
+                    }
+                }
             };
             let mut z = self.ctc;
             self.cfg.controller.step_with_state(
@@ -635,5 +661,6 @@ impl Controller {
     /// an FMU state).
     pub(super) fn clear_pending(&mut self) {
         self.pending = None;
+        self.last_reference = None;
     }
 }
